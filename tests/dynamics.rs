@@ -43,12 +43,12 @@ fn undamped_constant_stiffness_system_conserves_energy() {
             .static_equilibrium(rate, 0.0, Stiffness::Mean)
             .unwrap(),
     );
-    sim.advance(1e-6, speed, 0.0, &[], |_| {}).unwrap();
+    sim.advance(1e-6, speed, 0.0, &[], None, |_| {}).unwrap();
     let e0 = energy(&sim, &k, &q_eq);
     assert!(e0 > 0.0);
     let mut worst: f64 = 0.0;
     for i in 1..=20 {
-        sim.advance(1e-6 + 2.5e-3 * i as f64, speed, 0.0, &[], |_| {})
+        sim.advance(1e-6 + 2.5e-3 * i as f64, speed, 0.0, &[], None, |_| {})
             .unwrap();
         worst = worst.max((energy(&sim, &k, &q_eq) / e0 - 1.0).abs());
     }
@@ -77,7 +77,7 @@ fn harmonic_torque_response_matches_the_modal_solution() {
     let segments = 400.0 * f_drive * 0.01;
     for i in 1..=segments as usize {
         let t = 0.01 * i as f64 / segments;
-        sim.advance(t, 0.0, force(t) * sys.radius[2], &[], |_| {})
+        sim.advance(t, 0.0, force(t) * sys.radius[2], &[], None, |_| {})
             .unwrap();
     }
     let t = 0.01;

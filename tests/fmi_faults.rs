@@ -12,8 +12,9 @@
 //! with a recomputed checksum whose content is inconsistent: all must be
 //! refused by fmi2DeSerializeFMUstate with fmi2Error and a message.
 //!
-//! Tests marked `#[ignore = "bug: ..."]` reproduce findings in the FMU that
-//! are not fixed yet; run them with `cargo test --release --test fmi_faults -- --ignored`.
+//! The findings of `scripts/reliability/README.md` (F1 to F7) each have a
+//! reproduction here; all are fixed and run as ordinary tests. A new finding
+//! gets a test marked `#[ignore = "bug: ..."]` until it is fixed.
 
 #[path = "../scripts/reliability/fmi_common.rs"]
 mod common;
@@ -281,10 +282,11 @@ fn crack_at_its_depth_limit() {
     }
 }
 
-/// Finding: the divergence limit is 1000 times the static deflection at the
-/// torque the instance was initialised with, so a master that initialises at
-/// the default 30 N.m and later raises the input to 1e5 N.m (the top of its
-/// range, 3333 times more) gets fmi2Discard "the solution diverged" although
+/// Finding F3 (fixed in e58a63b and b2f2bb6): the divergence limit was 1000
+/// times the static deflection at the torque the instance was initialised
+/// with, so a master that initialised at the default 30 N.m and later raised
+/// the input to 1e5 N.m (the top of its range, 3333 times more) got
+/// fmi2Discard "the solution diverged" although
 /// the same torque from the start runs finitely (see
 /// `huge_torque_ends_in_discard_or_stays_finite`). Here the torque ramps
 /// slowly (over 20 ms, with the default damping): no resonance, no
@@ -305,7 +307,8 @@ fn raising_the_torque_after_initialisation_is_not_a_divergence() {
 
 /// A parameter set inside the declared ranges either initialises into a model
 /// that can step (calculated natural frequencies finite, the elastic ones
-/// positive) or is refused at initialisation with a message. Finding:
+/// positive) or is refused at initialisation with a message. Finding F6 (fixed
+/// in e58a63b: lumped masses below 1 g are refused):
 /// planet.mass = 1e-300 kg (range 0 to 1e4) initialises, every
 /// modal.frequency reads 0 and the first step is discarded ("non-finite
 /// state"); masses from 1e-100 to 1e-6 kg are refused with an unrelated
@@ -411,7 +414,8 @@ fn after_discard_the_state_machine_and_recovery() {
 // ---------------------------------------------------------------------------
 
 /// The standard lets a master make any positive step (e.g. to land on an
-/// event); the FMU should advance by it. Finding: steps below ~1e-15 s (relative
+/// event); the FMU should advance by it. Finding F1 (fixed in e58a63b: negligible
+/// steps are no-ops): steps below ~1e-15 s (relative
 /// to t) come back as fmi2Discard "step size underflow … too stiff", and
 /// the instance is then stuck in stepFailed.
 #[test]
@@ -433,9 +437,11 @@ fn tiny_positive_steps_are_accepted() {
     }
 }
 
-/// Runs one huge step in a child process (memory limited to 4 GiB) and
-/// reports how it ended within `limit`.
-fn huge_step_in_child(h: f64, limit: Duration) -> String {
+/// Runs one step of `h` seconds at input speed `speed` in a child process
+/// (memory limited to 4 GiB) and reports how it ended within `limit`: the
+/// child's report line (status and the call's own duration), or why there
+/// is none.
+fn huge_step_in_child(h: f64, speed: Option<f64>, limit: Duration) -> String {
     let exe = std::env::current_exe().unwrap();
     let mut child = std::process::Command::new(exe)
         .args([
@@ -446,6 +452,10 @@ fn huge_step_in_child(h: f64, limit: Duration) -> String {
             "--test-threads=1",
         ])
         .env("FMI_FAULTS_HUGE_STEP", format!("{h:e}"))
+        .env(
+            "FMI_FAULTS_HUGE_SPEED",
+            speed.map_or(String::new(), |s| format!("{s:e}")),
+        )
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -456,9 +466,11 @@ fn huge_step_in_child(h: f64, limit: Duration) -> String {
             let out = child.wait_with_output().unwrap();
             let text = String::from_utf8_lossy(&out.stdout).to_string()
                 + &String::from_utf8_lossy(&out.stderr);
+            // The harness writes "test child_huge_step ... " before the
+            // child's own output, on the same line.
             let line = text
                 .lines()
-                .find(|l| l.starts_with("HUGE STEP"))
+                .find_map(|l| l.find("HUGE STEP").map(|k| &l[k..]))
                 .unwrap_or("")
                 .to_string();
             return format!(
@@ -489,35 +501,115 @@ fn child_huge_step() {
     };
     unsafe { libc::setrlimit(libc::RLIMIT_AS, &limit) };
     let f = Fmu::new("huge");
+    if let Some(speed) = std::env::var("FMI_FAULTS_HUGE_SPEED")
+        .ok()
+        .and_then(|s| s.parse::<f64>().ok())
+    {
+        assert_eq!(f.set_real(vr("input_speed"), speed), OK);
+    }
     f.init();
     let t0 = Instant::now();
     let st = f.step(0.0, h);
     println!(
-        "HUGE STEP h = {h:e}: status {st} after {:?}: {}",
-        t0.elapsed(),
+        "HUGE STEP h = {h:e}: status {st} after {:.3} s: {}",
+        t0.elapsed().as_secs_f64(),
         f.env.dump()
     );
 }
 
-/// A master may propose any step; a call must return within the bound (5 s),
-/// with Discard or Error if the FMU cannot or will not do it. Finding: a huge
-/// step without a stop time runs for as long as the simulated time takes
-/// (about 0.8 s per simulated second at the default speed: 1e3 s ≈ 13 min), and
-/// one near 1e300 s never ends: the list of indicator sample times grows
-/// without bound until the allocation fails and the process aborts.
+/// A master may propose any step; a call must return, with Discard or Error
+/// if the FMU cannot or will not do it. Finding F2 (fixed
+/// in e58a63b: steps above 10 s are refused at once): a huge step without a
+/// stop time ran for as long as the simulated time takes (about 0.8 s per
+/// simulated second at the default speed: 1e3 s ≈ 13 min), and one near
+/// 1e300 s never ended: the list of indicator sample times grew without bound
+/// until the allocation failed and the process aborted (SIGABRT).
 #[test]
-#[ignore = "fixed in the FMU (doStep above 10 s is refused at once); the parent does not yet see the child's output, so this harness check is pending"]
 fn huge_steps_return_within_the_call_bound() {
     let mut failures = Vec::new();
     for h in [1e3, 1e300, f64::MAX] {
-        let r = huge_step_in_child(h, Duration::from_secs(10));
+        // 60 s only guards against a hang; the step must be refused at once.
+        let r = huge_step_in_child(h, None, Duration::from_secs(60));
         println!("h = {h:e}: {r}");
-        let ok = r.contains("exited (exit status: 0)") && r.contains("HUGE STEP");
+        let ok = r.contains("exited (exit status: 0)") && r.contains(&format!("status {ERROR} "));
         if !ok {
             failures.push(format!("h = {h:e}: {r}"));
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The longest step the FMU accepts (10 s) must also return within a bound,
+/// at the default speed and at the top of the input speed range. Finding
+/// F2b (fixed: a work budget per call): the 10 s cap bounded the simulated
+/// time, not the work, and one such call took 8-28 s of wall time. Now a
+/// call that needs more than its budget of evaluations ends in fmi2Discard
+/// at the time it reached, with a consistent state there: the outputs equal
+/// those of a run that steps to that time in short steps (within the
+/// solver's tolerance), and the master can restore a saved state and go on
+/// with shorter steps. Deterministic: the budget counts work, not seconds.
+#[test]
+fn a_step_beyond_the_work_budget_ends_in_discard_at_the_time_reached() {
+    let compared = [
+        "sun.x",
+        "sun.y",
+        "ring.x",
+        "ring.y",
+        "carrier.x",
+        "carrier.y",
+    ];
+    for speed in [None, Some(2000.0)] {
+        let f = Fmu::new("budget");
+        if let Some(w) = speed {
+            assert_eq!(f.set_real(vr("input_speed"), w), OK);
+        }
+        f.init();
+        let (_, saved) = f.get_state();
+        let mark = f.env.len();
+        assert_eq!(
+            f.step(0.0, 10.0),
+            DISCARD,
+            "speed {speed:?}: {}",
+            f.env.dump()
+        );
+        let logged = f.env.since(mark);
+        assert!(
+            logged
+                .iter()
+                .any(|(st, _, m)| *st == DISCARD && m.contains("evaluations")),
+            "speed {speed:?}: {logged:?}"
+        );
+        let (st, reached) = f.last_successful_time();
+        assert_eq!(st, OK);
+        assert!(reached > 0.0 && reached < 10.0, "reached {reached}");
+        println!("speed {speed:?}: discarded at t = {reached} s");
+        let vrs: Vec<u32> = compared.iter().map(|n| vr(n)).collect();
+        let (st, at_discard) = f.get_reals(&vrs);
+        assert_eq!(st, OK, "{}", f.env.dump());
+        // An independent run to the same time in 1 ms steps.
+        let g = Fmu::new("reference");
+        if let Some(w) = speed {
+            assert_eq!(g.set_real(vr("input_speed"), w), OK);
+        }
+        g.init();
+        let mut t = 0.0;
+        while t < reached {
+            let h = (reached - t).min(1e-3);
+            assert_eq!(g.step(t, h), OK, "{}", g.env.dump());
+            t += h;
+        }
+        let (_, reference) = g.get_reals(&vrs);
+        let scale = reference.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for ((name, a), b) in compared.iter().zip(&at_discard).zip(&reference) {
+            assert!(
+                (a - b).abs() <= 1e-3 * scale,
+                "speed {speed:?}, {name} at t = {reached}: {a:e} after the discard, {b:e} stepping"
+            );
+        }
+        // Back to the saved start, and on with a shorter step.
+        assert_eq!(unsafe { api::fmi2SetFMUstate(f.c, saved) }, OK);
+        assert_eq!(f.step(0.0, 0.01), OK, "{}", f.env.dump());
+    }
 }
 
 // ---------------------------------------------------------------------------
@@ -752,8 +844,8 @@ fn refitted_checksum_with_huge_counts_is_refused() {
 }
 
 /// Non-finite values in a state with a recomputed checksum must be refused
-/// ("outputs are never NaN or infinite"; the decoder checks the integrator's
-/// state but not the inputs, times and outputs).
+/// ("outputs are never NaN or infinite"). Finding F4b (fixed in e58a63b): the
+/// decoder checked the integrator's state but not the inputs and times.
 #[test]
 fn refitted_checksum_with_non_finite_values_is_refused() {
     let (_src, b) = blob(Some(5));
@@ -778,10 +870,127 @@ fn refitted_checksum_with_non_finite_values_is_refused() {
     assert!(accepted.is_empty(), "accepted: {accepted:#?}");
 }
 
+/// The same for the rest of the state: the simulation's tolerance, the
+/// integrator's absolute tolerances and stage derivatives, the outputs and
+/// indicators. Finding F4c (fixed: every float of the decoded integrator
+/// must be finite, its step sizes and tolerances positive, and the
+/// operating point and tolerance in their parameter ranges): with the checksum recomputed, a NaN in the
+/// simulation tolerance, an absolute tolerance or a stage derivative is
+/// accepted (outputs and indicator values are refused); a NaN stage makes the
+/// next step a Discard ("non-finite state or error estimate").
+#[test]
+fn refitted_checksum_with_non_finite_solver_or_output_values_is_refused() {
+    let (_src, b) = blob(Some(30));
+    let into = Fmu::new("into");
+    let l = layout();
+    let u = |at: usize| u64::from_le_bytes(b[at..at + 8].try_into().unwrap()) as usize;
+    // After the simulation flag: torque, speed, tolerance, then the integrator:
+    // n, t, y (len + n), h, rtol, atol (len + n), h_max, k[0] (len + n), ...
+    let sim = l.has_sim + 1;
+    let n = u(sim + 24);
+    assert_eq!(u(sim + 40), n, "layout changed: integrator state vector");
+    let atol = sim + 40 + 8 + 8 * n + 16;
+    let k0 = atol + 8 + 8 * n + 8;
+    assert_eq!(u(k0), n, "layout changed: stage derivatives");
+    // From the end: samples, their count, last[4] (len + 4), last_sample, start_angle, outputs.
+    let samples = (0..b.len() / 8)
+        .find(|&m| u(b.len() - 8 * m - 8) == m)
+        .expect("indicator sample count");
+    let outputs_end = b.len() - 8 * samples - 8 - 40 - 16;
+    let outputs = outputs_end - 8 * output_vrs().len();
+    assert_eq!(
+        u(outputs - 8),
+        output_vrs().len(),
+        "layout changed: outputs"
+    );
+    let mut accepted = Vec::new();
+    for (at, what) in [
+        (sim + 16, "simulation tolerance"),
+        (atol + 8, "absolute tolerance[0]"),
+        (k0 + 8, "stage derivative k0[0]"),
+        (outputs, "output[0]"),
+        (outputs_end - 8, "indicator value"),
+    ] {
+        let mut c = b.clone();
+        c[at..at + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+        refit(&mut c);
+        let (st, _) = into.deserialize(&c);
+        if st != ERROR {
+            accepted.push(format!("{what} = NaN: status {st}"));
+        }
+    }
+    assert!(accepted.is_empty(), "accepted: {accepted:#?}");
+}
+
+/// Every state the FMU hands out must deserialise again (in a fresh
+/// instance, right after instantiation), in every reachable phase, with and
+/// without a simulation built. Finding F7 (found by the long fuzz run, case
+/// 20381, introduced with the F4a check; fixed: Terminated may come without
+/// a simulation): a state taken in Terminated
+/// without a simulation (an error before initialisation, then
+/// fmi2Terminate, which the error state allows) serialises, but
+/// fmi2DeSerializeFMUstate refuses it: "corrupt state: a state in phase
+/// Terminated without its simulation".
+#[test]
+fn every_state_the_fmu_hands_out_deserialises() {
+    // (label, how to get there); value reference 1 000 000 is unknown.
+    type Setup = fn(&Fmu);
+    let paths: [(&str, Setup); 8] = [
+        ("instantiated", |_| {}),
+        ("initialisation, not built", |f| {
+            f.setup(None, 0.0, None);
+            f.enter_init();
+        }),
+        ("stepComplete", |f| {
+            f.init();
+            f.step(0.0, 1e-4);
+        }),
+        ("terminated after stepping", |f| {
+            f.init();
+            f.step(0.0, 1e-4);
+            f.terminate();
+        }),
+        ("error before initialisation", |f| {
+            f.set_real(1_000_000, 1.0);
+        }),
+        ("terminated after an error before initialisation", |f| {
+            f.set_real(1_000_000, 1.0);
+            f.terminate();
+        }),
+        ("error while stepping", |f| {
+            f.init();
+            f.step(0.0, 1e-4);
+            f.set_real(1_000_000, 1.0);
+        }),
+        ("terminated after an error while stepping", |f| {
+            f.init();
+            f.step(0.0, 1e-4);
+            f.set_real(1_000_000, 1.0);
+            f.terminate();
+        }),
+    ];
+    let mut refused = Vec::new();
+    for (label, path) in paths {
+        let f = Fmu::new("source");
+        path(&f);
+        let (st, s) = f.get_state();
+        assert_eq!(st, OK, "{label}: {}", f.env.dump());
+        let (st, b) = f.serialize(s);
+        assert_eq!(st, OK, "{label}: {}", f.env.dump());
+        let into = Fmu::new("into");
+        let (st, _) = into.deserialize(&b);
+        if st != OK {
+            refused.push(format!("{label}: {}", into.env.dump()));
+        }
+    }
+    assert!(refused.is_empty(), "own states refused: {refused:#?}");
+}
+
 /// A state whose phase says "stepping" without a simulation in it (the
 /// state of a just-instantiated FMU with its phase byte changed to
 /// stepComplete, checksum recomputed). It must be refused, or at least never
-/// make a later call panic (fmi2Fatal).
+/// make a later call panic (fmi2Fatal). Finding F4a (fixed in e58a63b): it was
+/// accepted and fmi2DoStep panicked ("built when leaving initialisation").
 #[test]
 fn inconsistent_state_is_refused_or_harmless() {
     let (_src, mut b) = blob(None);

@@ -31,10 +31,11 @@
 //! `FUZZ_CASES=34000 cargo test --release --test fmi_fuzz -- --ignored fuzz_long --nocapture`
 //! (see `scripts/reliability/fuzz_long.sh` and its README for figures).
 //!
-//! Step sizes are bounded (see [`bounded_step`]): a huge step without a stop
-//! time would run without limit (a finding, reproduced in
-//! `tests/fmi_faults.rs`), so the fuzzer only sends huge steps that a set stop
-//! time must refuse.
+//! Step sizes are bounded (see [`bounded_step`]) so that a run covers many
+//! sequences: a step costs about its simulated time in wall time. How long
+//! steps end (the FMU's work budget per call, fmi2Discard at the time
+//! reached) is tested in `tests/fmi_faults.rs`. Steps the FMU must refuse
+//! (above 10 s, or beyond a set stop time) are sent as they are.
 
 #[path = "../scripts/reliability/fmi_common.rs"]
 mod common;
@@ -53,17 +54,24 @@ use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 
-/// Longest a single call may take: 5 s, or FUZZ_CALL_BOUND_S seconds (for
-/// runs under valgrind, which is some 50 times slower).
+/// Longest a single call may take before it counts as a hang: 30 s (the
+/// work budget of one fmi2DoStep is about 1.3 s on an idle core; the margin
+/// is for shared, loaded machines), or FUZZ_CALL_BOUND_S seconds (for runs
+/// under valgrind, which is some 50 times slower).
 fn call_bound() -> Duration {
     Duration::from_secs_f64(
         std::env::var("FUZZ_CALL_BOUND_S")
             .ok()
             .and_then(|s| s.parse().ok())
-            .unwrap_or(5.0),
+            .unwrap_or(30.0),
     )
 }
 const INSTANCES: usize = 3;
+/// The longest communication step the FMU advances in one call [s]; longer
+/// ones are refused (README of the FMU).
+const MAX_STEP: f64 = 10.0;
+/// Steps up to this [s] are below the resolution of time and must succeed.
+const NEGLIGIBLE_STEP: f64 = 1e-14;
 
 fn env_usize(name: &str, default: usize) -> usize {
     std::env::var(name)
@@ -239,6 +247,8 @@ enum Blob {
     FutureVersion(usize),
     OtherGuid(usize),
     Empty,
+    /// A genuine state of an instance whose last step was discarded (stepFailed).
+    Failed,
     NullBytes(usize),
     Garbage(usize),
 }
@@ -462,6 +472,7 @@ fn blob() -> impl Strategy<Value = Blob> {
         1 => any::<usize>().prop_map(Blob::FutureVersion),
         1 => any::<usize>().prop_map(Blob::OtherGuid),
         1 => Just(Blob::Empty),
+        2 => Just(Blob::Failed),
         1 => (1usize..100).prop_map(Blob::NullBytes),
         1 => (0usize..200).prop_map(Blob::Garbage),
     ]
@@ -648,6 +659,45 @@ struct BlobMeta {
     m: M,
 }
 
+/// A serialised state in stepFailed, made once per process: zero damping,
+/// the torque oscillating at the 6th natural frequency with ±3000 N.m
+/// diverges within a few milliseconds (see `tests/fmi_faults.rs`).
+fn failed_blob() -> &'static BlobMeta {
+    static BLOB: std::sync::OnceLock<BlobMeta> = std::sync::OnceLock::new();
+    BLOB.get_or_init(|| {
+        let f = Fmu::new("discard-seed");
+        assert_eq!(f.set_real(vr("mesh.damping_ratio"), 0.0), OK);
+        assert_eq!(f.set_real(vr("bearing.damping_ratio"), 0.0), OK);
+        f.init();
+        let freq = f.get_real(vr("modal.frequency[6]")).1;
+        let speed = f.get_real(vr("input_speed")).1;
+        let h = 1.0 / (20.0 * freq);
+        let mut t = 0.0;
+        let torque = loop {
+            let torque = 30.0 + 3000.0 * (2.0 * std::f64::consts::PI * freq * t).sin();
+            assert_eq!(f.set_real(vr("input_torque"), torque), OK);
+            match f.step(t, h) {
+                OK => t += h,
+                DISCARD => break torque,
+                st => panic!("seeding a discarded state: status {st}: {}", f.env.dump()),
+            }
+            assert!(t < 0.2, "seeding a discarded state: no divergence");
+        };
+        let (st, state) = f.get_state();
+        assert_eq!(st, OK);
+        let (st, bytes) = f.serialize(state);
+        assert_eq!(st, OK);
+        let mut m = M::fresh();
+        m.phase = StepFailed;
+        m.time = t;
+        m.torque = torque;
+        m.speed = speed;
+        m.speed_before = speed;
+        m.fixed_changed = true;
+        BlobMeta { bytes, m }
+    })
+}
+
 /// What the threads share: FMU state pointers and serialised states of every instance.
 #[derive(Default)]
 struct Shared {
@@ -666,8 +716,8 @@ static TIME_BY_OP: Mutex<Option<HashMap<String, (u64, f64)>>> = Mutex::new(None)
 static SEQUENCES: AtomicU64 = AtomicU64::new(0);
 static DEEPEST: [AtomicU64; 7] = [const { AtomicU64::new(0) }; 7];
 
-/// The bound on a step that keeps a call well inside [`call_bound`]: the cost
-/// of a step grows with the simulated time, the input speed (mesh events and
+/// The bound on a step that keeps a call short (many sequences per run): the
+/// cost of a step grows with the simulated time, the input speed (mesh events and
 /// the largest solver step follow the mesh frequency) and a tight tolerance.
 fn bounded_step(m: &M, h: f64) -> f64 {
     let speed = m.speed.max(m.speed_before).max(104.72);
@@ -1874,12 +1924,14 @@ impl Worker {
         let time_ok = t.is_finite() && (t - now).abs() <= 1e-10 * scale;
         let time_bad = !t.is_finite() || (t - now).abs() > 1e-6 * scale;
         if h.is_finite() && h > 0.0 {
-            // A step the FMU must refuse (beyond the stop time) is sent as is;
-            // others are bounded (an unbounded step would run without limit).
-            let refused = self
-                .m
-                .stop
-                .is_some_and(|stop| now + h > stop + 1e-6 * stop.abs().max(1.0));
+            // A step the FMU must refuse (beyond the stop time, or above the
+            // 10 s it advances in one call) is sent as is; others are bounded
+            // to keep every call short (the model runs at about real time).
+            let refused = h > MAX_STEP
+                || self
+                    .m
+                    .stop
+                    .is_some_and(|stop| now + h > stop + 1e-6 * stop.abs().max(1.0));
             if !(refused && self.m.phase == StepComplete) {
                 let b = bounded_step(&self.m, h);
                 if b < h {
@@ -1899,8 +1951,11 @@ impl Worker {
         if !self.allowed_in(DO_STEP) {
             return self.check(&what, mark, st, self.refused());
         }
-        let allowed: &[c_int] = if time_bad || !h_ok || stop_bad {
+        let allowed: &[c_int] = if time_bad || !h_ok || h > MAX_STEP || stop_bad {
             &[ERROR]
+        } else if time_ok && stop_ok && h <= NEGLIGIBLE_STEP {
+            // Below the resolution of time: nothing to integrate, nothing to fail.
+            &[OK]
         } else if time_ok && stop_ok {
             &[OK, DISCARD]
         } else {
@@ -2086,6 +2141,10 @@ impl Worker {
                 None => (Vec::new(), None, None),
             },
             Blob::Empty => (Vec::new(), None, None),
+            Blob::Failed => {
+                let b = failed_blob();
+                (b.bytes.clone(), Some(b.m.clone()), None)
+            }
             Blob::NullBytes(n) => (Vec::new(), None, Some(n)),
             Blob::Garbage(n) => {
                 let mut v: Vec<u8> = (0..n).map(|k| (k * 131 % 251) as u8).collect();

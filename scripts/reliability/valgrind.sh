@@ -13,10 +13,13 @@
 #   memcheck  fuzz    the Rust property fuzzer (tests/fmi_fuzz.rs), FUZZ_VG_CASES
 #                     cases of 3 instances on 3 threads
 #   helgrind  threads THREADS instances on as many threads: data races
-#   helgrind  fuzz    the Rust fuzzer under helgrind (FUZZ_VG_CASES cases)
+#   helgrind  fuzz    the Rust fuzzer under helgrind (FUZZ_VG_CASES cases); only
+#                     reports that reach FMU code count (the harness's own
+#                     std::sync locks are futex-based and invisible to helgrind)
 #
 # Expects: 0 memcheck errors, nothing definitely or indirectly lost, 0
-# helgrind errors, and every driver check passed. Logs go to $OUT (default
+# helgrind errors in the C driver and none reaching FMU code in the fuzzer,
+# and every driver check passed. Logs go to $OUT (default
 # target/reliability). Prints one summary line per run; exit status 1 if any
 # expectation fails.
 set -euo pipefail
@@ -62,6 +65,18 @@ summary() { # tool mode log driver-output
     grep -q 'All heap blocks were freed' "$log" && definite=" 0 bytes in 0 blocks" indirect=" 0 bytes in 0 blocks" possible=" 0 bytes in 0 blocks" reachable=" 0 bytes in 0 blocks"
     echo "memcheck $mode: ${errors:-?} errors; definitely lost:${definite:- 0 bytes}; indirectly lost:${indirect:- 0 bytes}; possibly lost:${possible:- 0 bytes}; still reachable:${reachable:- 0 bytes}; $checks"
     case "$definite$indirect" in *" 0 bytes in 0 blocks"*" 0 bytes in 0 blocks"|"") ;; *) status=1 ;; esac
+  elif [ "$mode" = fuzz ]; then
+    # The Rust harness synchronises through std::sync::Mutex, atomics and
+    # channels (futex-based, invisible to helgrind), so helgrind reports its
+    # own bookkeeping; what counts is a report whose stacks reach FMU code.
+    local contexts fmu
+    contexts="$(grep -o 'errors from [0-9,]* contexts' "$log" | tail -1 | grep -o '[0-9,]*' | tr -d ,)"
+    fmu="$(awk '/^==[0-9]+== (Possible data race|Thread #[0-9]+)/{inb=1; hit=0; next}
+                inb && /planetary_gearbox|fmi2[A-Z]|libplanetary/{hit=1}
+                inb && /^==[0-9]+== $/{if (hit) n++; inb=0} END{print n+0}' "$log")"
+    echo "helgrind fuzz: ${errors:-?} reports in ${contexts:-?} contexts, $fmu with FMU code in their stacks (the rest: the harness's futex-based locks and atomics, invisible to helgrind); $checks"
+    [ "$fmu" = 0 ] || status=1
+    errors=0
   else
     echo "helgrind $mode: ${errors:-?} errors (races, lock-order violations, misuse of the pthread API); $checks"
   fi

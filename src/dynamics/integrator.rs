@@ -333,10 +333,23 @@ impl Dopri5 {
         let finite = self
             .y
             .iter()
-            .chain([&self.t, &self.h])
+            .chain(self.k.iter().flatten())
+            .chain(self.dense.iter().flatten())
+            .chain([&self.t, &self.err_old, &self.last_step.0, &self.last_step.1])
             .all(|x| x.is_finite());
-        if !finite || self.h <= 0.0 {
+        if !finite {
             return Err(DecodeError("non-finite integrator state".into()));
+        }
+        // The step controls must be usable: positive step sizes and
+        // tolerances, a non-negative previous error norm.
+        let positive = [self.h, self.h_max, self.rtol]
+            .iter()
+            .chain(&self.atol)
+            .all(|x| x.is_finite() && *x > 0.0);
+        if !positive || self.err_old < 0.0 {
+            return Err(DecodeError(
+                "integrator step size, tolerance or error norm not positive and finite".into(),
+            ));
         }
         Ok(())
     }

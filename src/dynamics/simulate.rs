@@ -23,6 +23,9 @@ pub enum SimulationError {
     Integration(#[from] IntegrationError),
     #[error("{0}")]
     Input(String),
+    /// The advance stopped at `reached` [s] after using its work budget.
+    #[error("the advance needs more than {budget} right-hand-side evaluations (its work budget); it reached t = {reached} s")]
+    Budget { reached: f64, budget: u64 },
 }
 
 /// Inputs held at the ends of the current advance.
@@ -278,12 +281,19 @@ impl Simulation {
     /// Integrates to `t_end` with the speed ramping to `input_speed` [rad/s]
     /// and the torque to `input_torque` [N·m]; calls `sample` at each time of
     /// `sample_times` (ascending, within the advance) through the dense output.
+    ///
+    /// With a `budget` of right-hand-side evaluations, the advance stops at
+    /// the end of the solver step that uses it up, with
+    /// [`SimulationError::Budget`]: the state is then a consistent one at
+    /// that time, and the samples up to it have been delivered. The budget
+    /// bounds the work of one call whatever the speed, tolerance and span.
     pub fn advance(
         &mut self,
         t_end: f64,
         input_speed: f64,
         input_torque: f64,
         sample_times: &[f64],
+        budget: Option<u64>,
         mut sample: impl FnMut(&Sample<'_>),
     ) -> Result<(), SimulationError> {
         if !(input_speed.is_finite() && input_speed >= 0.0 && input_torque.is_finite()) {
@@ -313,7 +323,16 @@ impl Simulation {
         };
         self.solver.invalidate();
         let mut next_sample = 0;
+        let evaluations_at_start = self.solver.stats[2];
         while self.solver.t < t_end {
+            if let Some(budget) = budget {
+                if self.solver.stats[2] - evaluations_at_start >= budget {
+                    return Err(SimulationError::Budget {
+                        reached: self.solver.t,
+                        budget,
+                    });
+                }
+            }
             let (stop, jump) = match self.next_event(self.solver.t) {
                 Some(te) if te < t_end => (te, true),
                 _ => (t_end, false),
@@ -476,7 +495,7 @@ pub fn record(p: &Params, run: &RunSpec) -> Result<Recording, SimulationError> {
     let mut sim = Simulation::new(p)?;
     let specs = super::outputs::output_specs(sim.model.system.planets.len());
     let (speed, torque) = (p.operating_input_speed, p.operating_input_torque);
-    sim.advance(run.settle, speed, torque, &[], |_| {})?;
+    sim.advance(run.settle, speed, torque, &[], None, |_| {})?;
     let count = (run.duration * run.sample_rate).round() as usize;
     let times: Vec<f64> = (1..=count)
         .map(|i| run.settle + i as f64 / run.sample_rate)
@@ -493,6 +512,7 @@ pub fn record(p: &Params, run: &RunSpec) -> Result<Recording, SimulationError> {
         run.final_speed,
         torque,
         &times,
+        None,
         |s| {
             rec.time.push(s.time);
             rec.angle.push(s.kinematics.angle);

@@ -8,7 +8,7 @@ use super::model_description::guid;
 use super::variables::{variables, Role, Source, VarType, Variable, INDICATORS};
 use crate::analysis::{crest_factor, kurtosis, peak, rms};
 use crate::dynamics::codec::{DecodeError, Decoder, Encoder};
-use crate::dynamics::{output_specs, Simulation};
+use crate::dynamics::{output_specs, Simulation, SimulationError};
 use crate::gear::PlanetaryGeometry;
 use crate::params::{Kind, Params, Value, PARAMETERS};
 use crate::system::{modal_analysis, operating_points, Bodies, PlanetarySystem, Support};
@@ -84,6 +84,13 @@ pub type Logger = Box<dyn Fn(Status, &str, &str) + Send>;
 /// model runs at about real time, so a longer call would block the master
 /// for minutes (and its indicator samples would not fit in memory).
 const MAX_STEP: f64 = 10.0;
+
+/// The work one fmi2DoStep call may do, in evaluations of the equations of
+/// motion (about 1.3 s on one core; some 2 simulated seconds of the paper
+/// case). The cost of a simulated second grows with the speed and a tighter
+/// tolerance, so only a work budget bounds how long a call blocks the
+/// master; a step that needs more ends in fmi2Discard at the time reached.
+const STEP_BUDGET: u64 = 3_000_000;
 
 /// Sample rate of the running indicators [Hz].
 const INDICATOR_RATE: f64 = 20_000.0;
@@ -620,11 +627,12 @@ impl Instance {
             }
         }
         let start = self.s.start_time;
-        let sim = self
-            .s
-            .sim
-            .as_mut()
-            .expect("built when leaving initialisation");
+        let Some(sim) = self.s.sim.as_mut() else {
+            return self.error(
+                "fmi2DoStep: no simulation has been built (the FMU left initialisation without one)"
+                    .into(),
+            );
+        };
         let t_end = now + h - start;
         let ind = &mut self.s.indicators;
         let mut times: Vec<f64> = Vec::new();
@@ -637,7 +645,7 @@ impl Instance {
         let (sensor, outputs) = (self.sensor_output, &mut self.s.outputs);
         let zs_over_zr = sim.carrier_angle(1.0);
         let [torque, speed] = self.s.inputs;
-        let result = sim.advance(t_end, speed, torque, &times, |smp| {
+        let result = sim.advance(t_end, speed, torque, &times, Some(STEP_BUDGET), |smp| {
             if smp.time < t_end {
                 ind.push(smp.kinematics.angle * zs_over_zr, smp.outputs[sensor]);
                 ind.last_sample = smp.time;
@@ -651,6 +659,22 @@ impl Instance {
             Ok(()) => {
                 self.s.last_successful_time = now + h;
                 Status::Ok
+            }
+            Err(SimulationError::Budget { reached, budget }) => {
+                let outputs = sim.current_outputs();
+                self.s.outputs.clear();
+                self.s.outputs.extend(outputs);
+                self.s.outputs.extend(self.s.indicators.last);
+                self.s.last_successful_time = start + reached;
+                self.s.phase = Phase::StepFailed;
+                self.log(
+                    Status::Discard,
+                    &format!(
+                        "fmi2DoStep: the step from t = {now} s over {h} s needs more than the {budget} evaluations of the equations of motion one call may do; it stopped at t = {} s (fmi2LastSuccessfulTime, outputs at that time): restore a state saved before the step and use shorter communication steps",
+                        start + reached
+                    ),
+                );
+                Status::Discard
             }
             Err(e) => {
                 self.log(
@@ -818,9 +842,14 @@ impl Instance {
         };
         if d.bool()? {
             let mut p = s.params.clone();
-            p.operating_input_torque = d.f64()?;
-            p.operating_input_speed = d.f64()?;
-            p.simulation_tolerance = d.f64()?;
+            for name in [
+                "operating.input_torque",
+                "operating.input_speed",
+                "simulation.tolerance",
+            ] {
+                p.set_by_name(name, Value::Real(d.f64()?))
+                    .map_err(|e| DecodeError(e.to_string()))?;
+            }
             let mut sim = Simulation::new(&p).map_err(|e| DecodeError(e.to_string()))?;
             sim.load(d)?;
             let gears =
@@ -856,10 +885,9 @@ impl Instance {
             }
             s.sim = Some(sim);
             s.built_from = Some(p);
-        } else if matches!(
-            s.phase,
-            Phase::StepComplete | Phase::StepFailed | Phase::Terminated
-        ) {
+        } else if matches!(s.phase, Phase::StepComplete | Phase::StepFailed) {
+            // Terminated may have none: an error before initialisation, then
+            // fmi2Terminate (which the error state allows).
             return Err(DecodeError(format!(
                 "a state in phase {:?} without its simulation",
                 s.phase
