@@ -3,8 +3,10 @@
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
+use std::cell::{Cell, RefCell};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{AssertUnwindSafe, PanicHookInfo};
+use std::sync::Once;
 
 use super::instance::{mask, Instance, Snapshot, Status};
 
@@ -26,6 +28,44 @@ pub struct CallbackFunctions {
 const FMI2_ERROR: Fmi2Status = 3;
 const FMI2_FATAL: Fmi2Status = 4;
 const CO_SIMULATION: c_int = 1;
+
+thread_local! {
+    /// Whether this thread is inside an fmi2 call (its panics stay silent).
+    static IN_FMI_CALL: Cell<bool> = const { Cell::new(false) };
+    /// The last panic's message and place, for the fmi2Fatal log message.
+    static LAST_PANIC: RefCell<String> = const { RefCell::new(String::new()) };
+}
+
+/// Installs, once, a panic hook that keeps panics inside fmi2 calls off the
+/// master's stderr (the FMU never prints) and remembers them for the log;
+/// panics anywhere else go to the hook that was there before.
+fn install_quiet_panic_hook() {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info: &PanicHookInfo<'_>| {
+            if IN_FMI_CALL.with(Cell::get) {
+                let text = match (info.payload_as_str(), info.location()) {
+                    (Some(m), Some(l)) => format!("{m} at {}:{}", l.file(), l.line()),
+                    (Some(m), None) => m.to_string(),
+                    (None, _) => "a panic without a message".to_string(),
+                };
+                LAST_PANIC.with(|p| *p.borrow_mut() = text);
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Runs `f`, turning a panic into `Err` with its message, silently.
+fn catch<R>(f: impl FnOnce() -> R) -> Result<R, String> {
+    install_quiet_panic_hook();
+    let outer = IN_FMI_CALL.with(|c| c.replace(true));
+    let result = std::panic::catch_unwind(AssertUnwindSafe(f));
+    IN_FMI_CALL.with(|c| c.set(outer));
+    result.map_err(|_| LAST_PANIC.with(|p| p.take()))
+}
 
 /// An instance and the FMU states it handed out (only those may come back).
 struct Component {
@@ -74,21 +114,21 @@ unsafe fn with(c: Fmi2Component, f: impl FnOnce(&mut Component) -> Status) -> Fm
     }
     // SAFETY: non-null components are the boxes made by fmi2Instantiate.
     let comp = unsafe { &mut *(c as *mut Component) };
-    match catch_unwind(AssertUnwindSafe(|| f(comp))) {
+    match catch(|| f(comp)) {
         Ok(status) => {
             if status == Status::Error {
                 comp.inst.enter_error();
             }
             to_c(status)
         }
-        Err(_) => {
+        Err(why) => {
             comp.inst.enter_fatal();
-            let _ = catch_unwind(AssertUnwindSafe(|| {
+            let _ = catch(|| {
                 comp.inst.log(
                     Status::Fatal,
-                    "internal error (panic) caught at the FMI boundary",
+                    &format!("internal error (panic) caught at the FMI boundary: {why}"),
                 );
-            }));
+            });
             FMI2_FATAL
         }
     }
@@ -211,7 +251,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: c_int,
     logging_on: c_int,
 ) -> Fmi2Component {
-    let made = catch_unwind(AssertUnwindSafe(|| unsafe {
+    let made = catch(|| unsafe {
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -253,7 +293,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 std::ptr::null_mut()
             }
         }
-    }));
+    });
     made.unwrap_or(std::ptr::null_mut())
 }
 
@@ -262,12 +302,12 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
     if c.is_null() {
         return;
     }
-    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
+    let _ = catch(|| unsafe {
         let comp = Box::from_raw(c as *mut Component);
         for s in &comp.states {
             drop(Box::from_raw(*s));
         }
-    }));
+    });
 }
 
 #[no_mangle]
@@ -793,4 +833,81 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _value: *mut *const c_char,
 ) -> Fmi2Status {
     unsafe { unsupported(c, "fmi2GetStringStatus") }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Runs `f` with the process's stderr (fd 2) sent into a pipe and
+    /// returns what was written there.
+    fn stderr_of(f: impl FnOnce()) -> Vec<u8> {
+        let mut fds = [0; 2];
+        // SAFETY: plain POSIX calls on descriptors this function owns.
+        unsafe {
+            assert_eq!(libc::pipe(fds.as_mut_ptr()), 0);
+            let saved = libc::dup(2);
+            libc::dup2(fds[1], 2);
+            f();
+            libc::dup2(saved, 2);
+            libc::close(saved);
+            libc::close(fds[1]);
+            let mut out = Vec::new();
+            let mut buf = [0u8; 4096];
+            loop {
+                let n = libc::read(fds[0], buf.as_mut_ptr().cast(), buf.len());
+                if n <= 0 {
+                    break;
+                }
+                out.extend_from_slice(&buf[..n as usize]);
+            }
+            libc::close(fds[0]);
+            out
+        }
+    }
+
+    /// Finding F5 of the reliability campaign: a panic caught at the FMI
+    /// boundary went through the default hook to the master's stderr. Now it
+    /// prints nothing and its message and place reach the caller (for the
+    /// fmi2Fatal log message). Runs in a child process without the test
+    /// harness's output capture, so that the hooks write to the real stderr.
+    #[test]
+    fn a_caught_panic_prints_nothing_and_keeps_its_message() {
+        const CHILD: &str = "PGBX_PANIC_HOOK_CHILD";
+        if std::env::var_os(CHILD).is_none() {
+            let out = std::process::Command::new(std::env::current_exe().unwrap())
+                .args([
+                    "fmi::c_api::tests::a_caught_panic_prints_nothing_and_keeps_its_message",
+                    "--exact",
+                    "--nocapture",
+                    "--test-threads=1",
+                ])
+                .env(CHILD, "1")
+                .output()
+                .unwrap();
+            let text = String::from_utf8_lossy(&out.stdout).to_string()
+                + &String::from_utf8_lossy(&out.stderr);
+            assert!(out.status.success(), "{text}");
+            assert!(text.contains("1 passed"), "{text}");
+            return;
+        }
+        let mut result = Ok(());
+        let printed = stderr_of(|| result = catch(|| panic!("tooth {} broke", 7)));
+        assert!(printed.is_empty(), "{}", String::from_utf8_lossy(&printed));
+        let why = result.unwrap_err();
+        assert!(
+            why.starts_with("tooth 7 broke at src/fmi/c_api.rs:"),
+            "{why}"
+        );
+        // Outside an fmi2 call the previous hook still reports (and shows
+        // that this test sees what a hook prints).
+        let printed = stderr_of(|| {
+            let _ = std::panic::catch_unwind(|| panic!("outside"));
+        });
+        assert!(
+            String::from_utf8_lossy(&printed).contains("outside"),
+            "{}",
+            String::from_utf8_lossy(&printed)
+        );
+    }
 }
