@@ -323,10 +323,17 @@ fn write_structure(w: &mut W, vars: &[Variable]) -> std::io::Result<()> {
     initial.sort_by_key(|s| s.parse::<usize>().unwrap_or(0));
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
+            // No direct feedthrough: the outputs at a communication point
+            // come from the step that ended there, so inputs set afterwards
+            // change them only through the next fmi2DoStep. The initial
+            // unknowns (the static equilibrium, the modes, the
+            // characteristic frequencies) depend on the parameters and the
+            // inputs: no `dependencies`, which means all knowns.
             w.create_element("Outputs").write_inner_content(|w| {
                 for i in &outputs {
                     w.create_element("Unknown")
                         .with_attribute(("index", i.as_str()))
+                        .with_attribute(("dependencies", ""))
                         .write_empty()?;
                 }
                 Ok(())

@@ -243,6 +243,27 @@ def test_validate_fmu(fmu_file):
     assert problems == []
 
 
+def test_declared_dependencies_hold(model):
+    """ModelStructure declares no direct feedthrough (every output's
+    `dependencies` is empty) and leaves the initial unknowns depending on all
+    knowns. Checked on the binary: inputs set at a communication point leave
+    every output unchanged until the next fmi2DoStep, which does change them."""
+    structure = model.md.outputs
+    assert [u.variable.name for u in structure] == model.outputs
+    assert all(u.dependencies == [] for u in structure)
+    assert all(u.dependencies is None for u in model.md.initialUnknowns)
+    g = Gearbox(model).init()
+    g.run(grid(0.0, 0.002, STEP), ["sun.vy"])
+    before = g.get(model.outputs)
+    g.set({"input_torque": 90.0, "input_speed": 150.0})
+    assert bits_equal(g.get(model.outputs), before)
+    g.fmu.doStep(currentCommunicationPoint=g.time, communicationStepSize=STEP)
+    after = dict(zip(model.outputs, g.get(model.outputs)))
+    assert after["output_speed"] != dict(zip(model.outputs, before))["output_speed"]
+    assert not g.errors()
+    g.free()
+
+
 # ---------------------------------------------------------------------------
 # 2. FMU against the CLI
 
