@@ -1,7 +1,8 @@
 //! Packages the gearbox library into an FMI 2.0 co-simulation FMU:
-//! `cargo run --release -p fmu_build [-- --planets N] [--out FILE]`.
+//! `cargo run --release -p fmu_build [-- --planets N] [--out FILE] [--host-linker]`.
 //!
-//! Builds the shared library (release), generates `modelDescription.xml` from
+//! Builds the shared library (release; linked by zig for a glibc 2.17 floor
+//! and no libgcc_s, see [`library`]), generates `modelDescription.xml` from
 //! the library's variable table, refreshes the committed copy in
 //! `modelDescription/` for the default planet count, and zips
 //! `modelDescription.xml`, `binaries/linux64/PlanetaryGearbox.so`,
@@ -11,22 +12,25 @@
 
 mod documentation;
 mod icon;
+mod library;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 
 use planetary_gearbox::fmi::{model_description_xml, MODEL_IDENTIFIER};
 
 struct Options {
     planets: usize,
     out: Option<PathBuf>,
+    host_linker: bool,
 }
 
 fn parse_args() -> Result<Options, String> {
     let mut opts = Options {
         planets: 3,
         out: None,
+        host_linker: false,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -40,9 +44,10 @@ fn parse_args() -> Result<Options, String> {
                     .ok_or(format!("--planets = {v} is out of range: allowed 1 to 12"))?;
             }
             "--out" => opts.out = Some(args.next().ok_or("--out needs a file name")?.into()),
+            "--host-linker" => opts.host_linker = true,
             "--help" | "-h" => {
                 return Err(
-                    "usage: fmu_build [--planets N (1 to 12, default 3)] [--out FILE.fmu]".into(),
+                    "usage: fmu_build [--planets N (1 to 12, default 3)] [--out FILE.fmu] [--host-linker]".into(),
                 )
             }
             other => return Err(format!("unknown argument `{other}`")),
@@ -58,29 +63,9 @@ fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
-/// Builds the release shared library and returns its path.
-fn build_library(root: &Path) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--release", "--lib", "-p", "planetary_gearbox"])
-        .current_dir(root)
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err("building the shared library failed".into());
-    }
-    let target = std::env::var("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| root.join("target"));
-    let lib = target.join("release").join("libplanetary_gearbox.so");
-    lib.exists()
-        .then_some(lib.clone())
-        .ok_or(format!("{} was not built", lib.display()))
-}
-
 fn package(opts: &Options) -> Result<PathBuf, String> {
     let root = workspace_root();
-    let lib = build_library(&root)?;
+    let lib = library::build(&root, opts.host_linker)?;
     let xml = model_description_xml(opts.planets);
     if opts.planets == 3 {
         let dir = root.join("modelDescription");

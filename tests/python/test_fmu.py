@@ -243,6 +243,49 @@ def test_validate_fmu(fmu_file):
     assert problems == []
 
 
+FMI2_FUNCTIONS = (
+    "GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment "
+    "EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean "
+    "GetString SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate "
+    "SerializedFMUstateSize SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative "
+    "SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus "
+    "GetIntegerStatus GetBooleanStatus GetStringStatus"
+).split()
+
+
+def test_library_loads_on_old_and_minimal_systems(model):
+    """The packaged library needs only libc, libm, libpthread, libdl (and the
+    loader), no glibc symbol newer than 2.17, exports exactly the 34 fmi2
+    functions, and is marked NODELETE (it survives dlclose/dlopen cycles)."""
+    from elftools.elf.dynamic import DynamicSection
+    from elftools.elf.elffile import ELFFile
+    from elftools.elf.gnuversions import GNUVerNeedSection
+
+    with open(model.library, "rb") as f:
+        elf = ELFFile(f)
+        dynamic = next(s for s in elf.iter_sections() if isinstance(s, DynamicSection))
+        needed = {t.needed for t in dynamic.iter_tags() if t.entry.d_tag == "DT_NEEDED"}
+        flags_1 = [t.entry.d_val for t in dynamic.iter_tags() if t.entry.d_tag == "DT_FLAGS_1"]
+        versions = set()
+        for section in elf.iter_sections():
+            if isinstance(section, GNUVerNeedSection):
+                for _, aux in section.iter_versions():
+                    versions.update(a.name for a in aux)
+        symbols = elf.get_section_by_name(".dynsym")
+        exported = {
+            s.name
+            for s in symbols.iter_symbols()
+            if s["st_shndx"] != "SHN_UNDEF" and s["st_info"]["bind"] in ("STB_GLOBAL", "STB_WEAK") and s.name
+        }
+    allowed = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2"}
+    glibc = [tuple(int(x) for x in v.split("_")[1].split(".")) for v in versions if v.startswith("GLIBC_")]
+    report("library", needed=sorted(needed), glibc_floor=".".join(map(str, max(glibc))), exported=len(exported))
+    assert needed <= allowed, f"runtime dependencies beyond libc/libm/libpthread/libdl: {needed - allowed}"
+    assert max(glibc) <= (2, 17), sorted(versions)
+    assert exported == {"fmi2" + n for n in FMI2_FUNCTIONS}
+    assert flags_1 and flags_1[0] & 0x8, "DF_1_NODELETE"
+
+
 def test_declared_dependencies_hold(model):
     """ModelStructure declares no direct feedthrough (every output's
     `dependencies` is empty) and leaves the initial unknowns depending on all
