@@ -15,7 +15,7 @@ cargo build --release --lib >/dev/null 2>&1
 tests=(
   tiny_positive_steps_are_accepted
   huge_steps_return_within_the_call_bound
-  longest_accepted_step_returns_within_the_call_bound
+  a_step_beyond_the_work_budget_ends_in_discard_at_the_time_reached
   raising_the_torque_after_initialisation_is_not_a_divergence
   degenerate_masses_are_refused_at_initialisation
   refitted_checksum_with_non_finite_values_is_refused
@@ -32,6 +32,14 @@ for t in "${tests[@]}"; do
     echo "REPRODUCES   $t: $(grep -m1 -A1 "panicked at tests" "$log" | tail -1 | cut -c1-160)"
   fi
 done
+
+# F5: a caught panic stays off stderr (the library's own test, in a child process).
+if cargo test --release --lib -- --exact fmi::c_api::tests::a_caught_panic_prints_nothing_and_keeps_its_message \
+  >"$out/finding-f5.log" 2>&1 && grep -q 'test result: ok. 1 passed' "$out/finding-f5.log"; then
+  echo "FIXED        a_caught_panic_prints_nothing_and_keeps_its_message"
+else
+  echo "REPRODUCES   a_caught_panic_prints_nothing_and_keeps_its_message: see $out/finding-f5.log"
+fi
 
 # F4a/F5: the inconsistent state that made fmi2DoStep panic, whose panic
 # message went to stderr (the default panic hook): the C driver reports
