@@ -1,6 +1,9 @@
 //! Simulated seconds per wall-clock second for the paper case (healthy,
 //! 30 N·m, 1000 rpm, default tolerance) on one core:
 //! `cargo bench --bench simulate`. Not a test: no thresholds.
+//! `GEARBOX_CONFIG=FILE.toml cargo bench --bench simulate` runs another
+//! parameter set (e.g. `simulation.tolerance = 1e-5` or
+//! `ring.bearing_stiffness = 1e9`) for comparison.
 //!
 //! Runs 0.2 s of settling and 1.0 s recorded at 20 kHz (what `gearbox paper`
 //! does per case, shorter), three times, and prints the best and median.
@@ -11,7 +14,11 @@ use planetary_gearbox::dynamics::{record, RunSpec};
 use planetary_gearbox::params::Params;
 
 fn main() {
-    let p = Params::default();
+    let p = match std::env::var_os("GEARBOX_CONFIG") {
+        Some(path) => planetary_gearbox::params::load_config_file(std::path::Path::new(&path))
+            .unwrap_or_else(|e| panic!("GEARBOX_CONFIG: {e}")),
+        None => Params::default(),
+    };
     let run = RunSpec {
         settle: 0.2,
         duration: 1.0,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Memory and thread checks of the FMU's shared library (the shipped one,
-# target/release/libplanetary_gearbox.so) through a small C master,
+# Memory and thread checks of the FMU's shared library (the shipped one, as
+# fmu_build links it) through a small C master,
 # scripts/reliability/fmu_driver.c:
 #
 #   memcheck  loop    instantiate/initialise/step/serialise/deserialise/free, LOOPS times
@@ -8,8 +8,8 @@
 #   memcheck  threads THREADS instances stepped on as many threads
 #   memcheck  corrupt truncated, bit-flipped, other-GUID, future-version and
 #                     huge-length serialised states (SAMPLE payload bit flips)
-#   memcheck  panic   a state that makes fmi2DoStep panic (caught, fmi2Fatal):
-#                     no leak on the unwinding path; what the library prints
+#   memcheck  panic   the state that once made fmi2DoStep panic (finding F4a,
+#                     now refused): no leak; what the library prints
 #   memcheck  fuzz    the Rust property fuzzer (tests/fmi_fuzz.rs), FUZZ_VG_CASES
 #                     cases of 3 instances on 3 threads
 #   helgrind  threads THREADS instances on as many threads: data races
@@ -31,9 +31,15 @@ FUZZ_VG_CASES="${FUZZ_VG_CASES:-6}"
 mkdir -p "$out"
 command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get install valgrind)"; exit 2; }
 
+# The library the FMU ships: fmu_build links it with zig (glibc 2.17, no
+# libgcc_s) under target/x86_64-unknown-linux-gnu; the host-linked one is
+# used only where fmu_build fell back to the host's linker.
 cargo build --release --lib
+cargo run --release -q -p fmu_build >/dev/null
 target="${CARGO_TARGET_DIR:-$root/target}"
-lib="$target/release/libplanetary_gearbox.so"
+lib="$target/x86_64-unknown-linux-gnu/release/libplanetary_gearbox.so"
+[ -f "$lib" ] || lib="$target/release/libplanetary_gearbox.so"
+echo "library under test: $lib"
 fuzz_bin="$(cargo test --release --test fmi_fuzz --no-run 2>&1 | grep -o '[^ (]*/deps/fmi_fuzz-[0-9a-f]*' | tail -1)"
 driver="$out/fmu_driver"
 gcc -O1 -g -Wall -Wextra -o "$driver" scripts/reliability/fmu_driver.c -ldl -lpthread -lm
@@ -71,10 +77,17 @@ summary() { # tool mode log driver-output
     # own bookkeeping; what counts is a report whose stacks reach FMU code.
     local contexts fmu
     contexts="$(grep -o 'errors from [0-9,]* contexts' "$log" | tail -1 | grep -o '[0-9,]*' | tr -d ,)"
-    fmu="$(awk '/^==[0-9]+== (Possible data race|Thread #[0-9]+)/{inb=1; hit=0; next}
+    # The FMU's panic hook is one Box, installed under std's futex-based
+    # Once by the first fmi2 call on some thread and dropped by the test
+    # harness's main thread at exit (in this Rust process the FMU and the
+    # harness share one std): such reports are counted apart.
+    local counts fmu hook
+    counts="$(awk '/^==[0-9]+== (Possible data race|Thread #[0-9]+)/{inb=1; hit=0; hook=0; next}
+                inb && /install_quiet_panic_hook/{hook=1}
                 inb && /planetary_gearbox|fmi2[A-Z]|libplanetary/{hit=1}
-                inb && /^==[0-9]+== $/{if (hit) n++; inb=0} END{print n+0}' "$log")"
-    echo "helgrind fuzz: ${errors:-?} reports in ${contexts:-?} contexts, $fmu with FMU code in their stacks (the rest: the harness's futex-based locks and atomics, invisible to helgrind); $checks"
+                inb && /^==[0-9]+== $/{if (hit && hook) h++; else if (hit) n++; inb=0} END{print n+0, h+0}' "$log")"
+    fmu="${counts% *}" hook="${counts#* }"
+    echo "helgrind fuzz: ${errors:-?} reports in ${contexts:-?} contexts, $fmu with FMU code in their stacks, $hook on the panic hook's hand-over (std's futex-based Once; the rest: the harness's futex-based locks and atomics, all invisible to helgrind); $checks"
     [ "$fmu" = 0 ] || status=1
     errors=0
   else
