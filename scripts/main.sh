@@ -14,7 +14,6 @@ mkdir -p "$out"
 bin="$root/target/release/gearbox"
 "$python" examples/fmu_paper_case.py --fmu target/fmu/PlanetaryGearbox.fmu --out "$out"
 "$bin" paper --out "$out/paper"
-"$python" examples/plot_paper.py --gearbox "$bin" --out "$out/paper" --skip-run
 "$python" examples/plot_stiffness.py --gearbox "$bin" --out "$out"
 "$python" examples/plot_modes.py --gearbox "$bin" --out "$out"
 "$python" examples/plot_campbell.py --gearbox "$bin" --out "$out"

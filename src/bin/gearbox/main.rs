@@ -13,6 +13,7 @@ use clap::{Parser, Subcommand};
 use planetary_gearbox::params::{load_config_file, Params};
 
 mod bearing_cmd;
+mod figures;
 mod mesh_cmd;
 mod modal_cmd;
 mod sim_cmd;

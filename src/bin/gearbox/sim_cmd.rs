@@ -366,5 +366,50 @@ fn write_paper_files(dir: &Path, report: &Value, h: &Case, c: &Case) -> Result<(
         }
         write(&format!("paper_{label}_spectrum.csv"), s)?;
     }
+    write_paper_figures(dir, report, h, c)
+}
+
+/// paper_velocity.png (Figures 6–8), paper_spectrum.png (Figures 9–10) and
+/// paper_sensor.png (the housing signal with its side bands).
+fn write_paper_figures(dir: &Path, report: &Value, h: &Case, c: &Case) -> Result<(), String> {
+    let freq = &report["characteristic_frequencies_hz"];
+    let hz = |k: &str| freq[k].as_f64().ok_or(format!("missing frequency {k}"));
+    let span = 2.0 / (hz("sun_shaft")? - hz("carrier")?);
+    let mut traces = Vec::new();
+    for (k, (body, name)) in COMPARED.iter().enumerate() {
+        traces.push(super::figures::Trace {
+            body,
+            name,
+            healthy: h.rec.series(name).ok_or("missing output")?,
+            cracked: c.rec.series(name).ok_or("missing output")?,
+            peaks: [h.peaks_mm_s[k], c.peaks_mm_s[k]],
+            paper: [PAPER_PEAKS[k].0, PAPER_PEAKS[k].1],
+        });
+    }
+    super::figures::velocity_figure(&dir.join("paper_velocity.png"), &h.rec.time, span, &traces)?;
+    let mesh = hz("mesh")?;
+    let bands = &report["sidebands"];
+    for (file, title, group, spectrum) in [
+        (
+            "paper_spectrum.png",
+            "sun velocity (carrier-frame y) spectrum [m/s]",
+            "sun_velocity",
+            (|case: &Case| &case.spectrum) as fn(&Case) -> &Spectrum,
+        ),
+        (
+            "paper_sensor.png",
+            "housing sensor acceleration spectrum [m/s2]",
+            "sensor_acceleration",
+            |case: &Case| &case.sensor_spectrum,
+        ),
+    ] {
+        let panels =
+            [("healthy", h), ("cracked", c)].map(|(label, case)| super::figures::SpectrumPanel {
+                case: label,
+                spectrum: spectrum(case),
+                bands: &bands[label][group],
+            });
+        super::figures::spectrum_figure(&dir.join(file), title, mesh, &panels)?;
+    }
     Ok(())
 }
