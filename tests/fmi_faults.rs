@@ -781,7 +781,8 @@ fn states_of_another_fmu_or_format_version_are_refused() {
     c.extend_from_slice(&b[24 + 38..]);
     refused(&into, &c, "GUID of 40 bytes");
     // Future versions.
-    for v in [2u64, 7, u64::MAX] {
+    let current = u64::from_le_bytes(b[8..16].try_into().unwrap());
+    for v in [current + 1, current + 6, u64::MAX] {
         let mut c = b.clone();
         c[8..16].copy_from_slice(&v.to_le_bytes());
         let m = refused(&into, &c, &format!("version {v}"));

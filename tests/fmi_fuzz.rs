@@ -2125,7 +2125,8 @@ impl Worker {
             Blob::FutureVersion(i) => match self.pick_blob(i, true) {
                 Some(m) => {
                     let mut v = m.bytes;
-                    v[8..16].copy_from_slice(&2u64.to_le_bytes());
+                    let current = u64::from_le_bytes(v[8..16].try_into().expect("a header"));
+                    v[8..16].copy_from_slice(&(current + 1).to_le_bytes());
                     (v, None, None)
                 }
                 None => (Vec::new(), None, None),

@@ -462,7 +462,9 @@ static void mode_corrupt(int sample) {
     b[24 + 1] = b[24 + 1] == '0' ? '1' : '0';
     refused(&a, c, &env, b, size, "GUID of another FMU");
     /* Future format versions. */
-    uint64_t versions[] = {2, 1000, UINT64_MAX};
+    uint64_t current;
+    memcpy(&current, b + 8, 8);
+    uint64_t versions[] = {current + 1, current + 1000, UINT64_MAX};
     for (int k = 0; k < 3; k++) {
         memcpy(b, good, size);
         memcpy(b + 8, &versions[k], 8);

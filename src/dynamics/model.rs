@@ -222,6 +222,25 @@ impl DynamicModel {
         })
     }
 
+    /// Rebuilds the bearing tables linearised at the input speed
+    /// `input_speed` [rad/s] (the operating torque as in `p`, which the model
+    /// was made from): the balls' centrifugal force and the planets'
+    /// centrifugal load on their bearings follow the speed.
+    pub fn linearise_bearings_at(
+        &mut self,
+        p: &Params,
+        input_speed: f64,
+    ) -> Result<(), ModelError> {
+        let at = Params {
+            operating_input_speed: input_speed,
+            ..p.clone()
+        };
+        let [carrier, planet, sun] = bearing_tables(&at, &self.system)?;
+        self.planet_bearing = planet;
+        self.central_bearing = [carrier, sun];
+        Ok(())
+    }
+
     /// Number of coordinates.
     pub fn dofs(&self) -> usize {
         self.system.dofs()
@@ -603,23 +622,30 @@ fn bearing_tables(p: &Params, sys: &PlanetarySystem) -> Result<[BearingTable; 3]
     let g = &sys.geometry;
     // θ' per unit input speed: 1 − ω_c/ω_s.
     let relative = 1.0 - g.carrier_speed(1.0);
+    // The cage turns with the input speed: its angle per radian of θ is a
+    // kinematic ratio, the same at every speed (so a run from standstill
+    // has its ball passes too).
+    let unit = Params {
+        operating_input_speed: 1.0,
+        ..p.clone()
+    };
+    let kinematic = operating_points(&unit, g, &sys.bodies);
     let mut tables = Vec::new();
-    for op in operating_points(p, g, &sys.bodies) {
+    for (op, unit_op) in operating_points(p, g, &sys.bodies)
+        .into_iter()
+        .zip(kinematic)
+    {
         let name = op.support.name();
         let passage = op
             .bearing
             .stiffness_over_ball_passage(op.load, op.centrifugal_force(), BEARING_SAMPLES)
             .map_err(|e| invalid(format!("{name} bearing: {e}")))?;
-        let loaded = match op.loaded_ring {
-            LoadedRing::Inner => op.inner_speed,
-            LoadedRing::Outer => op.outer_speed,
+        let loaded = match unit_op.loaded_ring {
+            LoadedRing::Inner => unit_op.inner_speed,
+            LoadedRing::Outer => unit_op.outer_speed,
         };
         // Cage angle relative to the loaded ring per radian of θ (θ' = ω_s − ω_c).
-        let ratio = if p.operating_input_speed > 0.0 {
-            (op.cage_speed() - loaded) / (p.operating_input_speed * relative)
-        } else {
-            0.0
-        };
+        let ratio = (unit_op.cage_speed() - loaded) / relative;
         let k: Vec<[f64; 4]> = passage
             .stiffness
             .iter()
