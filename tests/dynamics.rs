@@ -226,90 +226,45 @@ fn outputs_do_not_depend_on_the_sample_rate() {
     }
 }
 
-/// Mean of output `name` over `span` [s] after advancing to `t_hold` with
-/// the input speed ramping linearly to `speed` [rad/s] (then held).
-fn held_mean(p: &Params, speed: f64, t_hold: f64, span: f64, name: &str) -> f64 {
+/// Range (max − min) of output `name` over the 0.05 s after advancing to
+/// `t_hold` with the input speed ramping from the parameters' to `speed`.
+fn range_after(p: &Params, speed: f64, t_hold: f64, name: &str) -> f64 {
     let specs = planetary_gearbox::dynamics::output_specs(p.planet_count as usize);
     let k = specs.iter().position(|s| s.name == name).unwrap();
     let mut sim = Simulation::new(p).unwrap();
     let torque = p.operating_input_torque;
     sim.advance(t_hold, speed, torque, &[], None, |_| {})
         .unwrap();
-    let times: Vec<f64> = (1..=400)
-        .map(|i| t_hold + span * i as f64 / 400.0)
+    let times: Vec<f64> = (1..=1000)
+        .map(|i| t_hold + 0.05 * i as f64 / 1000.0)
         .collect();
-    let mut sum = 0.0;
-    sim.advance(t_hold + span, speed, torque, &times, None, |s| {
-        sum += s.outputs[k]
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    sim.advance(t_hold + 0.05, speed, torque, &times, None, |s| {
+        lo = lo.min(s.outputs[k]);
+        hi = hi.max(s.outputs[k]);
     })
     .unwrap();
-    sum / times.len() as f64
+    hi - lo
 }
 
-/// The bearings' stiffness follows the speed during a run-up (the balls'
-/// and the planets' centrifugal forces): after a ramp from 1000 to 5000 rpm
-/// the mean bearing stiffness equals that of a run started at 5000 rpm
-/// (tables linearised there directly) to within the speed levels'
-/// resolution, while the tables of 1000 rpm differ by about 19 %.
+/// The cage turns with the speed in a run from standstill too: the ball
+/// passes vary the bearing stiffness as much as in a run that started at
+/// the final speed (the cage-angle ratio is kinematic; it was 0 when the
+/// initial speed was 0, which froze the cages).
 #[test]
-fn bearing_stiffness_follows_the_speed_in_a_run_up() {
-    let p = Params::default();
-    let fast = 5000.0 * 2.0 * PI / 60.0;
-    let at_fast = Params {
-        operating_input_speed: fast,
-        ..p.clone()
+fn ball_passes_vary_the_bearing_stiffness_in_a_run_from_standstill() {
+    let moving = Params::default();
+    let standstill = Params {
+        operating_input_speed: 0.0,
+        ..moving.clone()
     };
+    let speed = moving.operating_input_speed;
     for name in ["bearing.planet.stiffness", "bearing.sun.stiffness"] {
-        let ramped = held_mean(&p, fast, 0.2, 0.05, name);
-        let direct = held_mean(&at_fast, fast, 0.0, 0.05, name);
-        let initial = held_mean(&p, p.operating_input_speed, 0.0, 0.05, name);
-        println!("{name}: ramped {ramped:e}, direct {direct:e}, initial {initial:e}");
+        let from_rest = range_after(&standstill, speed, 0.1, name);
+        let steady = range_after(&moving, speed, 0.0, name);
         assert!(
-            (ramped / direct - 1.0).abs() < 5e-3,
-            "{name}: {ramped:e} after the run-up, {direct:e} started at 5000 rpm"
-        );
-        assert!(
-            (initial / direct - 1.0).abs() > 0.05,
-            "{name}: the speed should matter ({initial:e} at 1000 rpm)"
+            from_rest > 0.5 * steady && from_rest < 2.0 * steady,
+            "{name}: range {from_rest:e} after a run-up from standstill, {steady:e} at speed"
         );
     }
-}
-
-/// A state saved after the bearing tables have switched speed levels
-/// continues bit-identically in a simulation rebuilt from the parameters.
-#[test]
-fn a_state_saved_mid_run_up_continues_bit_identically() {
-    let p = Params::default();
-    let torque = p.operating_input_torque;
-    let mut a = Simulation::new(&p).unwrap();
-    a.advance(
-        0.05,
-        2.0 * p.operating_input_speed,
-        torque,
-        &[],
-        None,
-        |_| {},
-    )
-    .unwrap();
-    let mut e = planetary_gearbox::dynamics::codec::Encoder::default();
-    a.save(&mut e);
-    let mut b = Simulation::new(&p).unwrap();
-    b.load(&mut planetary_gearbox::dynamics::codec::Decoder::new(
-        &e.bytes,
-    ))
-    .unwrap();
-    for sim in [&mut a, &mut b] {
-        sim.advance(
-            0.08,
-            3.0 * p.operating_input_speed,
-            torque,
-            &[],
-            None,
-            |_| {},
-        )
-        .unwrap();
-    }
-    let bits = |s: &Simulation| s.solver.y.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert_eq!(bits(&a), bits(&b));
-    assert_eq!(a.current_outputs(), b.current_outputs());
 }

@@ -222,25 +222,6 @@ impl DynamicModel {
         })
     }
 
-    /// Rebuilds the bearing tables linearised at the input speed
-    /// `input_speed` [rad/s] (the operating torque as in `p`, which the model
-    /// was made from): the balls' centrifugal force and the planets'
-    /// centrifugal load on their bearings follow the speed.
-    pub fn linearise_bearings_at(
-        &mut self,
-        p: &Params,
-        input_speed: f64,
-    ) -> Result<(), ModelError> {
-        let at = Params {
-            operating_input_speed: input_speed,
-            ..p.clone()
-        };
-        let [carrier, planet, sun] = bearing_tables(&at, &self.system)?;
-        self.planet_bearing = planet;
-        self.central_bearing = [carrier, sun];
-        Ok(())
-    }
-
     /// Number of coordinates.
     pub fn dofs(&self) -> usize {
         self.system.dofs()

@@ -84,55 +84,6 @@ impl Segment {
     }
 }
 
-/// The input speeds at which the bearing tables are linearised: the
-/// initial speed, and a geometric grid of ratio [`LEVEL_RATIO`] through it
-/// (below [`LEVEL_FLOOR`] the speed's effect on the bearings is negligible
-/// and the grid stops). The tables switch where the speed crosses the
-/// geometric middle of two levels, at a time found in closed form from the
-/// input ramp: the switch is an event the integrator steps onto, so the
-/// results do not depend on how the master splits its steps.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct SpeedLevels {
-    /// The initial input speed [rad/s] (level 0).
-    initial: f64,
-    /// The grid's anchor [rad/s]: the initial speed, or the floor below it.
-    base: f64,
-    /// The lowest level.
-    lowest: i32,
-}
-
-/// Ratio of neighbouring levels: at most about 1.3 % change of a bearing's
-/// stiffness per switch at the top of the speed range.
-const LEVEL_RATIO: f64 = 1.02;
-/// Input speed below which the bearings are taken at one level [rad/s].
-const LEVEL_FLOOR: f64 = 10.0;
-
-impl SpeedLevels {
-    fn new(initial: f64) -> SpeedLevels {
-        let base = initial.max(LEVEL_FLOOR);
-        let lowest = (LEVEL_FLOOR / base).ln() / LEVEL_RATIO.ln();
-        SpeedLevels {
-            initial,
-            base,
-            lowest: lowest.round() as i32,
-        }
-    }
-
-    /// The speed level `k`'s tables are linearised at [rad/s].
-    fn speed(&self, k: i32) -> f64 {
-        if k == 0 {
-            self.initial
-        } else {
-            self.base * LEVEL_RATIO.powi(k)
-        }
-    }
-
-    /// The speed [rad/s] where level `k` gives way to `k + 1`.
-    fn upper_boundary(&self, k: i32) -> f64 {
-        self.base * LEVEL_RATIO.powf(f64::from(k) + 0.5)
-    }
-}
-
 /// A running simulation: model, integrator state and current inputs.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -153,11 +104,6 @@ pub struct Simulation {
     acc: Vec<f64>,
     state: Vec<f64>,
     values: Vec<f64>,
-    /// The parameters the model was made from (to relinearise the bearings).
-    params: Params,
-    levels: SpeedLevels,
-    /// The speed level of the current bearing tables.
-    level: i32,
 }
 
 /// One sampled instant: the state and the output values in the order of
@@ -221,9 +167,6 @@ impl Simulation {
             },
             model,
             solver,
-            params: p.clone(),
-            levels: SpeedLevels::new(p.operating_input_speed),
-            level: 0,
         };
         let zero = vec![0.0; n];
         let kin = Kinematics {
@@ -257,7 +200,6 @@ impl Simulation {
         for x in [s.t0, s.angle0, s.rate0, s.torque0, s.t1, s.rate1, s.torque1] {
             e.f64(x);
         }
-        e.f64(f64::from(self.level));
     }
 
     /// Restores a state written by [`Simulation::save`] into a simulation
@@ -281,43 +223,7 @@ impl Simulation {
             rate1,
             torque1,
         };
-        let level = d.f64()?;
-        if !(level.fract() == 0.0 && (f64::from(self.levels.lowest)..=1e4).contains(&level)) {
-            return Err(DecodeError(format!("bearing speed level {level}")));
-        }
-        self.set_level(level as i32)
-            .map_err(|e| DecodeError(e.to_string()))
-    }
-
-    /// Relinearises the bearings at speed level `k`.
-    fn set_level(&mut self, k: i32) -> Result<(), SimulationError> {
-        if k != self.level {
-            self.model
-                .linearise_bearings_at(&self.params, self.levels.speed(k))?;
-            self.level = k;
-        }
         Ok(())
-    }
-
-    /// The next time after `t` (within the segment) when the input speed
-    /// leaves the current bearing level, and the level it enters.
-    fn next_level_switch(&self, t: f64) -> Option<(f64, i32)> {
-        let seg = &self.segment;
-        let span = seg.t1 - seg.t0;
-        if span <= 0.0 || seg.rate1 == seg.rate0 {
-            return None;
-        }
-        let per_input = self.model.relative_rate(1.0);
-        let (target, next) = if seg.rate1 > seg.rate0 {
-            (self.levels.upper_boundary(self.level), self.level + 1)
-        } else if self.level > self.levels.lowest {
-            (self.levels.upper_boundary(self.level - 1), self.level - 1)
-        } else {
-            return None;
-        };
-        let tau = (target * per_input - seg.rate0) / (seg.rate1 - seg.rate0) * span;
-        let at = seg.t0 + tau;
-        (at > t && at < seg.t1).then_some((at, next))
     }
 
     /// The outputs at the current time, from the integrator's state itself.
@@ -427,16 +333,10 @@ impl Simulation {
                     });
                 }
             }
-            let (mut stop, mut jump) = match self.next_event(self.solver.t) {
+            let (stop, jump) = match self.next_event(self.solver.t) {
                 Some(te) if te < t_end => (te, true),
                 _ => (t_end, false),
             };
-            let switch = self
-                .next_level_switch(self.solver.t)
-                .filter(|&(ts, _)| ts <= stop);
-            if let Some((ts, _)) = switch {
-                (stop, jump) = (ts, true);
-            }
             let seg = self.segment;
             let model = &self.model;
             let n = model.dofs();
@@ -462,12 +362,6 @@ impl Simulation {
             while next_sample < sample_times.len() && sample_times[next_sample] <= t1 {
                 self.emit(sample_times[next_sample], &mut sample);
                 next_sample += 1;
-            }
-            // After the samples of the step, which belong to the old level.
-            if let Some((ts, k)) = switch {
-                if self.solver.t >= ts {
-                    self.set_level(k)?;
-                }
             }
         }
         Ok(())

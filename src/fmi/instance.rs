@@ -165,10 +165,9 @@ pub struct Instance {
     sensor_output: usize,
 }
 
-/// Magic and version of the serialised FMU state (version 2 added the
-/// bearings' speed level; older states are refused).
+/// Magic and version of the serialised FMU state.
 const STATE_MAGIC: &[u8; 8] = b"PGBXSTAT";
-const STATE_VERSION: u64 = 2;
+const STATE_VERSION: u64 = 1;
 
 impl Instance {
     /// A new instance for `planets` planets, or the reason it cannot be made.
