@@ -1145,6 +1145,26 @@ impl Worker {
         }
     }
 
+    /// The array pointers a setter is called with: NULL where asked for.
+    fn pointers<T>(
+        vr_null: bool,
+        values_null: bool,
+        vrs: &[u32],
+        vals: &[T],
+    ) -> (*const c_uint, *const T) {
+        let pv = if vr_null {
+            std::ptr::null()
+        } else {
+            vrs.as_ptr()
+        };
+        let px = if values_null {
+            std::ptr::null()
+        } else {
+            vals.as_ptr()
+        };
+        (pv, px)
+    }
+
     // -- the operations --------------------------------------------------
 
     fn run(&mut self, s: &Seq) -> R {
@@ -1442,18 +1462,7 @@ impl Worker {
                     })
                     .collect();
                 let (vn, valn, n) = Self::arrays(*a, vrs.len());
-                let (pv, px) = (
-                    if vn {
-                        std::ptr::null()
-                    } else {
-                        vrs.as_ptr() as *const c_uint
-                    },
-                    if valn {
-                        std::ptr::null()
-                    } else {
-                        vals.as_ptr()
-                    },
-                );
+                let (pv, px) = Self::pointers(vn, valn, &vrs, &vals);
                 let what = format!("{what} values {vals:?} vrs {vrs:?}");
                 let st = self.timed(&what, || unsafe { api::fmi2SetReal(c, pv, n, px) })?;
                 if !self.allowed_in(SET) {
@@ -1514,18 +1523,7 @@ impl Worker {
                     })
                     .collect();
                 let (vn, valn, n) = Self::arrays(*a, vrs.len());
-                let (pv, px) = (
-                    if vn {
-                        std::ptr::null()
-                    } else {
-                        vrs.as_ptr() as *const c_uint
-                    },
-                    if valn {
-                        std::ptr::null()
-                    } else {
-                        vals.as_ptr()
-                    },
-                );
+                let (pv, px) = Self::pointers(vn, valn, &vrs, &vals);
                 let what = format!("{what} values {vals:?} vrs {vrs:?}");
                 let st = self.timed(&what, || unsafe { api::fmi2SetInteger(c, pv, n, px) })?;
                 if !self.allowed_in(SET) {
