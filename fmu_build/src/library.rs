@@ -15,23 +15,23 @@ const TARGET: &str = "x86_64-unknown-linux-gnu";
 /// The oldest glibc the library links against (Rust's own minimum).
 const GLIBC_FLOOR: &str = "2.17";
 
-/// How to run zig: a `zig` executable or `python -m ziglang`.
+/// How to run zig: `FMU_ZIG` (a `zig` executable) or the project's
+/// `python -m ziglang`, if it answers `version`.
 fn find_zig(root: &Path) -> Option<Vec<String>> {
-    let candidates: Vec<Vec<String>> = match std::env::var("FMU_ZIG") {
-        Ok(zig) => vec![vec![zig]],
-        Err(_) => vec![vec![
+    let cmd: Vec<String> = match std::env::var("FMU_ZIG") {
+        Ok(zig) => vec![zig],
+        Err(_) => vec![
             root.join(".venv/bin/python").display().to_string(),
             "-m".into(),
             "ziglang".into(),
-        ]],
+        ],
     };
-    candidates.into_iter().find(|cmd| {
-        Command::new(&cmd[0])
-            .args(&cmd[1..])
-            .arg("version")
-            .output()
-            .is_ok_and(|o| o.status.success())
-    })
+    Command::new(&cmd[0])
+        .args(&cmd[1..])
+        .arg("version")
+        .output()
+        .is_ok_and(|o| o.status.success())
+        .then_some(cmd)
 }
 
 /// Writes the linker wrapper that cargo calls: `zig cc` for glibc 2.17.
@@ -66,12 +66,20 @@ pub fn build(root: &Path, host_linker: bool) -> Result<PathBuf, String> {
     let zig = if host_linker { None } else { find_zig(root) };
     let lib = match &zig {
         Some(zig) => {
-            let linker = write_linker(&target_dir.join("fmu_build"), zig)?;
-            cmd.args(["--target", TARGET]).env(
-                format!("CARGO_TARGET_{}_LINKER", TARGET.to_uppercase().replace('-', "_")),
-                linker,
-            );
-            target_dir.join(TARGET).join("release")
+            // A target directory of its own: the linker setting also applies
+            // to the host's build scripts (same triple), and sharing
+            // `target/` would make this build and the host's rebuild each
+            // other's whole dependency tree every time.
+            let zig_dir = target_dir.join("fmu_build");
+            let linker = write_linker(&zig_dir, zig)?;
+            cmd.args(["--target", TARGET])
+                .arg("--target-dir")
+                .arg(&zig_dir)
+                .env(
+                    format!("CARGO_TARGET_{}_LINKER", TARGET.to_uppercase().replace('-', "_")),
+                    linker,
+                );
+            zig_dir.join(TARGET).join("release")
         }
         None => {
             eprintln!(

@@ -32,12 +32,12 @@ mkdir -p "$out"
 command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get install valgrind)"; exit 2; }
 
 # The library the FMU ships: fmu_build links it with zig (glibc 2.17, no
-# libgcc_s) under target/x86_64-unknown-linux-gnu; the host-linked one is
+# libgcc_s) under target/fmu_build/x86_64-unknown-linux-gnu; the host-linked one is
 # used only where fmu_build fell back to the host's linker.
 cargo build --release --lib
 cargo run --release -q -p fmu_build >/dev/null
 target="${CARGO_TARGET_DIR:-$root/target}"
-lib="$target/x86_64-unknown-linux-gnu/release/libplanetary_gearbox.so"
+lib="$target/fmu_build/x86_64-unknown-linux-gnu/release/libplanetary_gearbox.so"
 [ -f "$lib" ] || lib="$target/release/libplanetary_gearbox.so"
 echo "library under test: $lib"
 fuzz_bin="$(cargo test --release --test fmi_fuzz --no-run 2>&1 | grep -o '[^ (]*/deps/fmi_fuzz-[0-9a-f]*' | tail -1)"
