@@ -34,6 +34,24 @@ struct BallSet {
     energy: f64,
     /// Sum of the inner-race ball loads [N]: the scale of round-off in `force`.
     load_sum: f64,
+    /// Balls loaded on the inner race, and the largest inner-race ball load [N].
+    loaded: u32,
+    max_load: f64,
+}
+
+/// The state of a bearing's ball set at one displacement, cage angle and speed: what the
+/// equations of motion and their outputs need of the bearing in every evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BallSetState {
+    /// Force [N] that the inner ring passes through the balls to the outer ring (see
+    /// [`BallBearing::force_and_stiffness`] for the sign).
+    pub force: Vector2<f64>,
+    /// Tangent stiffness `d force / d(x, y)` [N/m].
+    pub stiffness: Matrix2<f64>,
+    /// Number of balls in contact with the inner race.
+    pub loaded_balls: u32,
+    /// Largest inner-race ball load [N] (0 when no ball is loaded).
+    pub max_ball_load: f64,
 }
 
 /// The stiffness of a statically loaded bearing over one ball passage.
@@ -108,6 +126,28 @@ impl BallBearing {
             centrifugal,
         );
         (set.force, set.stiffness)
+    }
+
+    /// The ball set's force, tangent stiffness, loaded balls and largest ball load at the
+    /// inner-ring displacement `(x, y)` [m], cage angle `cage_angle` [rad] and ball
+    /// centrifugal force `centrifugal` [N], with the contact constants `contact` prepared
+    /// once by [`BallBearing::contact`] (the hot path of the equations of motion: no
+    /// allocation, no curvature work).
+    pub fn ball_set_state(
+        &self,
+        contact: &HertzContact,
+        x: f64,
+        y: f64,
+        cage_angle: f64,
+        centrifugal: f64,
+    ) -> BallSetState {
+        let set = self.ball_set(contact, &Vector2::new(x, y), cage_angle, centrifugal);
+        BallSetState {
+            force: set.force,
+            stiffness: set.stiffness,
+            loaded_balls: set.loaded,
+            max_ball_load: set.max_load,
+        }
     }
 
     /// State of every ball, `k = 0..Nb`, at the inner-ring displacement `displacement` [m],
@@ -211,17 +251,28 @@ impl BallBearing {
             stiffness: Matrix2::zeros(),
             energy: 0.0,
             load_sum: 0.0,
+            loaded: 0,
+            max_load: 0.0,
         };
         let law = contact.law(centrifugal);
-        for k in 0..self.balls {
-            let n = self.ball_direction(k, cage_angle);
-            let ball = law.load(self.normal_approach(u, &n));
+        // Ball k's direction is ball 0's turned k ball spacings: one rotation
+        // per ball instead of a sine and cosine (round-off ~1e-15 over 100 balls).
+        let mut n = self.ball_direction(0, cage_angle);
+        let (s, c) = (TAU / f64::from(self.balls)).sin_cos();
+        let half_clearance = 0.5 * self.diametral_clearance;
+        for _ in 0..self.balls {
+            let ball = law.load((u.dot(&n) - half_clearance) * cos_beta);
             set.force += ball.inner * cos_beta * n;
             let w = ball.stiffness * cos_beta * cos_beta;
             let xy = w * n.x * n.y;
             set.stiffness += Matrix2::new(w * n.x * n.x, xy, xy, w * n.y * n.y);
             set.energy += ball.energy;
             set.load_sum += ball.inner;
+            if ball.inner > 0.0 {
+                set.loaded += 1;
+                set.max_load = set.max_load.max(ball.inner);
+            }
+            n = Vector2::new(c * n.x - s * n.y, s * n.x + c * n.y);
         }
         set
     }

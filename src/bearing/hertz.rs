@@ -9,6 +9,9 @@ use super::BallBearing;
 /// monotonically in a handful.
 const MAX_BALL_ITERATIONS: usize = 60;
 
+/// Newton steps of the polynomial form tried before the bracketed iteration.
+const POLYNOMIAL_ITERATIONS: usize = 6;
+
 /// Relative Newton step [1] below which the inner-race deflection counts as converged:
 /// the convergence is quadratic, so the corrected value is then accurate to ~1e-16.
 const BALL_TOLERANCE: f64 = 1e-8;
@@ -78,6 +81,9 @@ pub struct HertzContact {
     /// Both contacts in series with equal loads (no centrifugal force),
     /// `K_n = (K_i^(-2/3) + K_o^(-2/3))^(-3/2)` [N/m^1.5].
     pub combined: f64,
+    /// Share of the approach the inner contact takes without centrifugal force,
+    /// `K_i^(-2/3) / (K_i^(-2/3) + K_o^(-2/3))` [1] (kept: the hot path needs it).
+    pub split: f64,
 }
 
 /// The state of one ball between the races.
@@ -104,11 +110,12 @@ impl HertzContact {
         let e_eff = bearing.youngs_modulus / (1.0 - nu * nu);
         let inner = bearing.curvature(Race::Inner).load_constant(e_eff);
         let outer = bearing.curvature(Race::Outer).load_constant(e_eff);
-        let combined = (inner.powf(-2.0 / 3.0) + outer.powf(-2.0 / 3.0)).powf(-1.5);
+        let (ci, co) = (inner.powf(-2.0 / 3.0), outer.powf(-2.0 / 3.0));
         Self {
             inner,
             outer,
-            combined,
+            combined: (ci + co).powf(-1.5),
+            split: ci / (ci + co),
         }
     }
 
@@ -133,13 +140,16 @@ impl HertzContact {
     /// The load law of a ball at centrifugal force `centrifugal` [N], prepared once for
     /// the many balls and approaches of one evaluation.
     pub(super) fn law(&self, centrifugal: f64) -> BallLaw {
-        let (ci, co) = (self.inner.powf(2.0 / 3.0), self.outer.powf(2.0 / 3.0));
         BallLaw {
             inner: self.inner,
             outer: self.outer,
             centrifugal,
-            free: deflection(centrifugal, self.outer),
-            split: co / (ci + co),
+            free: if centrifugal == 0.0 {
+                0.0
+            } else {
+                deflection(centrifugal, self.outer)
+            },
+            split: self.split,
         }
     }
 }
@@ -171,19 +181,51 @@ impl BallLaw {
                 energy: 0.0,
             };
         }
-        let s_i = self.inner_deflection(approach);
-        let s_o = approach - s_i;
-        let inner = self.inner * s_i * s_i.sqrt();
+        let (root_i, root_o) = self.deflection_roots(approach);
+        let (s_i, s_o) = (root_i * root_i, root_o * root_o);
+        let inner = self.inner * s_i * root_i;
         let outer = inner + fc;
         BallLoad {
             inner,
             outer,
             // (2/3) K^(-2/3) Q^(-1/3) = (2/3) / (K sqrt(delta)) for each contact.
-            stiffness: 1.5 / (1.0 / (self.inner * s_i.sqrt()) + 1.0 / (self.outer * s_o.sqrt())),
+            stiffness: 1.5 / (1.0 / (self.inner * root_i) + 1.0 / (self.outer * root_o)),
             // Integral of Q_i over the approach: (2/5) Q delta per contact, less the work
             // F_c (s_o - free) of the centrifugal force, relative to the state at `free`.
             energy: 0.4 * (inner * s_i + outer * s_o) + fc * (0.6 * free - s_o),
         }
+    }
+
+    /// Square roots (t, w) of the inner- and outer-race deflections at
+    /// `approach` > `free`: t² + w² = approach and K_o w³ = K_i t³ + F_c, a
+    /// polynomial system that Newton solves in a few steps from the solution
+    /// without centrifugal force (the hot path: no roots of fractional order).
+    /// Where it does not settle at once (near first touch, or a centrifugal
+    /// force comparable to the load) the bracketed scalar iteration
+    /// [`Self::inner_deflection`] decides.
+    fn deflection_roots(&self, approach: f64) -> (f64, f64) {
+        let (ki, ko, fc) = (self.inner, self.outer, self.centrifugal);
+        let s0 = self.split * approach;
+        if fc == 0.0 {
+            return (s0.sqrt(), (approach - s0).sqrt());
+        }
+        let (mut t, mut w) = (s0.sqrt(), (approach - s0).sqrt());
+        for _ in 0..POLYNOMIAL_ITERATIONS {
+            let f1 = t * t + w * w - approach;
+            let f2 = ko * w * w * w - ki * t * t * t - fc;
+            // J = [[2t, 2w], [−3K_i t², 3K_o w²]].
+            let (a, b, c, d) = (2.0 * t, 2.0 * w, -3.0 * ki * t * t, 3.0 * ko * w * w);
+            let det = a * d - b * c;
+            let dt = (f1 * d - b * f2) / det;
+            let dw = (a * f2 - c * f1) / det;
+            t -= dt;
+            w -= dw;
+            if dt.abs() <= BALL_TOLERANCE * t && dw.abs() <= BALL_TOLERANCE * w && t > 0.0 {
+                return (t, w);
+            }
+        }
+        let s = self.inner_deflection(approach);
+        (s.sqrt(), (approach - s).sqrt())
     }
 
     /// Inner-race deflection `s` [m] of a ball at `approach` > `free`: the root of
@@ -225,7 +267,13 @@ impl BallLaw {
 /// Hertz deflection `(Q/K)^(2/3)` [m] of a contact with constant `k` [N/m^1.5] under the
 /// load `load` [N].
 fn deflection(load: f64, k: f64) -> f64 {
-    (load / k).powf(2.0 / 3.0)
+    // cbrt² rather than powf(2/3): several times cheaper in the hot path;
+    // a negative load stays NaN, as powf gives it.
+    if load < 0.0 {
+        return f64::NAN;
+    }
+    let root = (load / k).cbrt();
+    root * root
 }
 
 #[cfg(test)]
@@ -233,10 +281,12 @@ mod tests {
     use super::*;
 
     fn contact() -> HertzContact {
+        let (ci, co) = (2.6e10_f64.powf(-2.0 / 3.0), 2.7e10_f64.powf(-2.0 / 3.0));
         HertzContact {
             inner: 2.6e10,
             outer: 2.7e10,
-            combined: (2.6e10_f64.powf(-2.0 / 3.0) + 2.7e10_f64.powf(-2.0 / 3.0)).powf(-1.5),
+            combined: (ci + co).powf(-1.5),
+            split: ci / (ci + co),
         }
     }
 

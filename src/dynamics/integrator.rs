@@ -163,6 +163,16 @@ impl Dopri5 {
             f(t, &self.y, &mut self.k[0]);
             self.stats[2] += 1;
         }
+        let resolution = 1e-15 * self.t.abs().max(1.0);
+        if t_stop - self.t <= resolution {
+            // A stop within the resolution of the time itself (an event on a
+            // communication point): step onto it without integrating, the
+            // state cannot change over it.
+            self.t = self.t.max(t_stop);
+            self.after_jump = jump;
+            self.k1_valid = self.k1_valid && !jump;
+            return Ok(self.t);
+        }
         loop {
             let reaching = self.t + self.h >= t_stop;
             let h = if reaching {
@@ -170,7 +180,7 @@ impl Dopri5 {
             } else {
                 self.h.min(self.h_max)
             };
-            if h <= 1e-15 * self.t.abs().max(1.0) {
+            if h <= resolution {
                 return Err(IntegrationError::StepUnderflow {
                     time: self.t,
                     step: h,

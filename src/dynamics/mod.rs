@@ -1,6 +1,8 @@
 //! Time response: the evaluable equations of motion, the integrator, the
 //! simulation driver and its outputs.
+mod bearings;
 pub mod codec;
+mod equilibrium;
 mod integrator;
 mod model;
 mod outputs;

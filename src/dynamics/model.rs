@@ -2,8 +2,8 @@
 //!
 //! M q'' = F(t, q, q'): mesh springs with the tabulated time-varying
 //! stiffness and the transmission error d → d − e(t), mesh and support
-//! damping, ball bearings linearised about their static operating point
-//! with the stiffness matrix of the current cage position, gyroscopic,
+//! damping, Hertzian ball bearings evaluated ball by ball (see
+//! [`super::bearings`]), gyroscopic,
 //! centripetal and Euler terms of the rotating carrier frame, the input
 //! torque, and the inertia of the nominal rotation when the speed changes.
 //!
@@ -12,21 +12,22 @@
 //! at −θ z_s/z_p relative to it, planet 1's sun mesh is at θ z_s/2π cycles,
 //! and every cage angle is a fixed multiple of θ.
 //!
-//! With sun and carrier torsionally free the set has a rigid-body mode; the
-//! speed is then prescribed (motor and load hold it), the rigid motion is
-//! removed from every acceleration, and the torque the load exerts on the
-//! carrier to do so is the reaction `λ`: static load torque, inertia and
-//! dynamic fluctuation in one.
+//! With sun and carrier torsionally free the set has a rigid-body mode, the
+//! closed-form rotation [`PlanetarySystem::rigid_rotation`]; the speed is
+//! then prescribed (motor and load hold it), the rigid motion is removed from
+//! every acceleration, and the torque the load exerts on the carrier to do so
+//! is the reaction `λ`: static load torque, inertia and dynamic fluctuation
+//! in one. Speeds and torques of either sign and zero are all the same case.
 
 use std::f64::consts::PI;
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 
-use crate::bearing::LoadedRing;
+use super::bearings::{support_laws, SupportLaw, SupportState};
 use crate::gear::GearSetStiffness;
-use crate::params::{BearingModel, MeshModel, Params};
+use crate::params::{MeshModel, Params};
 use crate::system::{
-    modal_analysis, operating_points, planet_offset, Central, Family, PlanetarySystem, SystemError,
+    mesh_force, operating_points, planet_offset, Central, PlanetarySystem, SystemError,
 };
 
 /// The nominal rotation at one instant.
@@ -68,77 +69,15 @@ pub struct Probe {
     pub planet_bearing_force: Vec<[f64; 2]>,
     /// Carrier, ring, sun support force in the housing frame (x, y) [N].
     pub support_force: [[f64; 2]; 3],
-    /// Radial stiffness of planet, sun and carrier bearing along their load [N/m].
+    /// Radial stiffness of planet (planet 1's), sun and carrier bearing along their load [N/m].
     pub bearing_stiffness: [f64; 3],
+    /// Per planet: its bearing's loaded balls and largest ball load [N].
+    pub planet_bearing_balls: Vec<(u32, f64)>,
+    /// Sun and carrier bearings' loaded balls and largest ball load [N].
+    pub central_bearing_balls: [(u32, f64); 2],
     /// Torque the load applies to the carrier [N·m] (see module doc).
     pub carrier_reaction: f64,
 }
-
-/// A ball bearing's linearised force f = K(φ) d + P(φ) over one ball
-/// passage, φ the cage angle relative to the loaded ring.
-#[derive(Debug, Clone, PartialEq)]
-struct BearingTable {
-    /// Ball spacing 2π/N_b [rad].
-    spacing: f64,
-    /// Cage angle relative to the loaded ring per radian of θ.
-    ratio: f64,
-    /// K as [xx, xy, yx, yy] and P at the samples.
-    k: Vec<[f64; 4]>,
-    p: Vec<[f64; 2]>,
-    load_direction: [f64; 2],
-    /// Static load on the inner ring [N] (for a central member: its weight).
-    load: [f64; 2],
-}
-
-impl BearingTable {
-    fn at(&self, theta: f64, mode: Stiffness) -> ([f64; 4], [f64; 2]) {
-        let n = self.k.len();
-        if mode == Stiffness::Mean {
-            let mean4 = |i: usize| self.k.iter().map(|k| k[i]).sum::<f64>() / n as f64;
-            let mean2 = |i: usize| self.p.iter().map(|p| p[i]).sum::<f64>() / n as f64;
-            return (
-                [mean4(0), mean4(1), mean4(2), mean4(3)],
-                [mean2(0), mean2(1)],
-            );
-        }
-        let x = (self.ratio * theta / self.spacing).rem_euclid(1.0) * n as f64;
-        let i = (x as usize).min(n - 1);
-        let j = (i + 1) % n;
-        let f = x - i as f64;
-        let lerp = |a: f64, b: f64| a + f * (b - a);
-        let (ki, kj) = (self.k[i], self.k[j]);
-        let (pi, pj) = (self.p[i], self.p[j]);
-        (
-            [
-                lerp(ki[0], kj[0]),
-                lerp(ki[1], kj[1]),
-                lerp(ki[2], kj[2]),
-                lerp(ki[3], kj[3]),
-            ],
-            [lerp(pi[0], pj[0]), lerp(pi[1], pj[1])],
-        )
-    }
-
-    /// A constant isotropic spring k (bearing.model = constant).
-    fn constant(k: f64) -> BearingTable {
-        BearingTable {
-            spacing: 2.0 * PI,
-            ratio: 0.0,
-            k: vec![[k, 0.0, 0.0, k]],
-            p: vec![[0.0, 0.0]],
-            load_direction: [1.0, 0.0],
-            load: [0.0, 0.0],
-        }
-    }
-
-    fn radial(&self, k: [f64; 4]) -> f64 {
-        let [nx, ny] = self.load_direction;
-        nx * (k[0] * nx + k[1] * ny) + ny * (k[2] * nx + k[3] * ny)
-    }
-}
-
-/// Samples of each bearing table over a ball passage.
-const BEARING_SAMPLES: usize = 32;
 
 /// The evaluable model.
 #[derive(Debug, Clone)]
@@ -150,18 +89,27 @@ pub struct DynamicModel {
     phase_trig: Vec<[(f64, f64); 2]>,
     /// Mesh damping coefficients, sun–planet and ring–planet [N·s/m].
     mesh_damping: [f64; 2],
-    planet_bearing: BearingTable,
-    planet_bearing_damping: f64,
-    /// Carrier and sun bearing tables (housing frame); the ring mount is constant.
-    central_bearing: [BearingTable; 2],
-    /// Translational and torsional (u-coordinate) damping of carrier, ring, sun.
-    central_damping: [[f64; 2]; 3],
+    /// Force law of the planet bearings (pin in the planet, carrier frame).
+    planet_bearing: SupportLaw,
+    /// Force laws of carrier, ring (its mount) and sun supports, housing frame.
+    central_support: [SupportLaw; 3],
+    /// 2ζ√m of a planet and of carrier, ring and sun: the support damping
+    /// is this times √k of the current tangent stiffness [√(kg)].
+    planet_damping_scale: f64,
+    central_damping_scale: [f64; 3],
+    /// Torsional (u-coordinate) damping of carrier, ring, sun [N·s/m].
+    torsional_damping: [f64; 3],
+    /// Weight the central members put on their supports, housing frame [N]
+    /// (the carrier's includes the planets', carried by the pins).
+    weight: [[f64; 2]; 3],
     transmission_error: f64,
     /// The mesh stiffness follows the tables (else the constant means).
     time_varying_mesh: bool,
-    /// Rigid-body mode, mass-normalised, if sun and carrier are free.
+    /// Rigid-body rotation, mass-normalised, if sun and carrier are free.
     rigid: Option<Vec<f64>>,
     teeth: [f64; 3],
+    /// The parameters the model was built from (for the start's estimates).
+    params: Params,
 }
 
 /// A parameter set whose dynamics cannot be built.
@@ -179,7 +127,6 @@ impl DynamicModel {
         let m = system.mass_diagonal();
         let g = &system.geometry;
         let teeth = [g.sun.teeth, g.planet.teeth, g.ring.teeth].map(f64::from);
-        let [carrier_table, planet_table, sun_table] = bearing_tables(p, &system)?;
         let phase_trig = system
             .planets
             .iter()
@@ -189,37 +136,82 @@ impl DynamicModel {
                 [trig(system.phasing.sun[n]), trig(system.phasing.ring[n])]
             })
             .collect();
-        let modal = modal_analysis(&system);
-        let rigid = modal
-            .modes
-            .iter()
-            .find(|mode| mode.family == Family::Rigid && mode.multiplicity == 1)
-            .map(|mode| mode.shapes[0].as_slice().to_vec());
-        if modal
-            .modes
-            .iter()
-            .any(|mode| mode.family == Family::Rigid && mode.multiplicity > 1)
-        {
-            return Err(invalid(
-                "the set has more than one rigid-body mode (sun, carrier and ring all torsionally free): hold the ring (ring.torsional_stiffness > 0)".into(),
-            ));
-        }
+        let rigid = rigid_mode(&system, &m)?;
+        let [carrier_law, planet_law, sun_law] = support_laws(p, &system);
         let damping = Damping::new(p, &system, &m);
+        let b = &system.bodies;
+        let carried = b.carrier.mass + system.planets.len() as f64 * b.planet.mass;
+        let weight = [carried, 0.0, b.sun.mass].map(|mass| [0.0, -mass * p.operating_gravity]);
         Ok(DynamicModel {
             inv_mass: m.iter().map(|x| 1.0 / x).collect(),
             phase_trig,
             mesh_damping: damping.mesh,
-            planet_bearing: planet_table,
-            planet_bearing_damping: damping.planet_bearing,
-            central_bearing: [carrier_table, sun_table],
-            central_damping: damping.central,
+            planet_bearing: planet_law,
+            central_support: [
+                carrier_law,
+                SupportLaw::Linear(system.supports[1].translational),
+                sun_law,
+            ],
+            planet_damping_scale: damping.planet_scale,
+            central_damping_scale: damping.central_scale,
+            torsional_damping: damping.torsional,
+            weight,
             transmission_error: p.mesh_transmission_error,
             time_varying_mesh: p.mesh_model == MeshModel::PotentialEnergy,
             rigid,
             teeth,
             gears,
             system,
+            params: p.clone(),
         })
+    }
+
+    /// A start for the static solve near the solution: every bearing at its
+    /// static displacement under the load of equal load sharing (the planet
+    /// pins' reaction to the mesh forces and the planets' centrifugal force,
+    /// the central members' weight), every mesh at the deflection of that
+    /// load on its mean stiffness. Inside a clearance, where a contact has no
+    /// stiffness yet, Newton alone could not find the way to it.
+    fn static_guess(&self, input_speed: f64, input_torque: f64) -> Vec<f64> {
+        let p = Params {
+            operating_input_speed: input_speed,
+            operating_input_torque: input_torque,
+            ..self.params.clone()
+        };
+        let sys = &self.system;
+        let mut d = [[0.0; 2]; 3];
+        if p.bearing_model == crate::params::BearingModel::Hertz {
+            for (slot, op) in d
+                .iter_mut()
+                .zip(operating_points(&p, &sys.geometry, &sys.bodies))
+            {
+                if let Ok(u) = op
+                    .bearing
+                    .static_displacement(op.load, 0.0, op.centrifugal_force())
+                {
+                    *slot = [u.x, u.y];
+                }
+            }
+        }
+        let [d_sun, d_planet, d_carrier] = d;
+        let mut q = vec![0.0; self.dofs()];
+        let (c, s) = (Central::Carrier.offset(), Central::Sun.offset());
+        q[c..c + 2].copy_from_slice(&d_carrier);
+        q[s..s + 2].copy_from_slice(&d_sun);
+        let force = mesh_force(&p, &sys.geometry);
+        let target = [force / sys.mesh_stiffness[0], force / sys.mesh_stiffness[1]];
+        let mut sun_u = 0.0;
+        for (n, planet) in sys.planets.iter().enumerate() {
+            let i = planet_offset(n);
+            // d_r = x_c cos ψ + y_c sin ψ − ζ and d_t = … + u_c − η (u_c = 0).
+            q[i] = planet.bearing_radial.of(&q) + q[i] - d_planet[0];
+            q[i + 1] = planet.bearing_tangential.of(&q) + q[i + 1] - d_planet[1];
+            // The ring mesh deflects by −u_p besides its translations.
+            q[i + 2] = planet.ring_mesh.of(&q) + q[i + 2] - target[1];
+            sun_u += target[0] - planet.sun_mesh.of(&q);
+        }
+        q[s + 2] = sun_u / sys.planets.len() as f64;
+        q
     }
 
     /// Number of coordinates.
@@ -286,8 +278,8 @@ impl DynamicModel {
         acc.iter_mut().for_each(|a| *a = 0.0);
         let (theta_c, omega, omega_dot) = self.carrier(kin);
         self.add_meshes(kin, q, v, acc, mode, probe.as_deref_mut());
-        self.add_planet_bearings(kin, q, v, acc, mode, probe.as_deref_mut());
-        self.add_central_supports(kin, theta_c, omega, q, v, acc, mode, probe.as_deref_mut());
+        self.add_planet_bearings(kin, q, v, acc, probe.as_deref_mut());
+        self.add_central_supports(kin, theta_c, omega, q, v, acc, probe.as_deref_mut());
         self.add_frame_terms(kin, omega, omega_dot, q, v, acc);
         acc[Central::Sun.offset() + 2] += input_torque / self.system.radius[2];
         let reaction = self.rigid.as_ref().map_or(0.0, |phi| {
@@ -352,24 +344,24 @@ impl DynamicModel {
         q: &[f64],
         v: &[f64],
         f: &mut [f64],
-        mode: Stiffness,
         mut probe: Option<&mut Probe>,
     ) {
-        let (k, pre) = self.planet_bearing.at(kin.angle, mode);
-        let c = self.planet_bearing_damping;
         for (n, planet) in self.system.planets.iter().enumerate() {
             let (dr, dt) = (planet.bearing_radial.of(q), planet.bearing_tangential.of(q));
             let (vr, vt) = (planet.bearing_radial.of(v), planet.bearing_tangential.of(v));
-            let fr = k[0] * dr + k[1] * dt + pre[0] + c * vr;
-            let ft = k[2] * dr + k[3] * dt + pre[1] + c * vt;
+            let state = self.planet_bearing.state(kin, dr, dt);
+            let c = self.planet_damping_scale * state.mean_stiffness().sqrt();
+            let fr = state.force[0] + c * vr;
+            let ft = state.force[1] + c * vt;
             planet.bearing_radial.add_to(f, -fr);
             planet.bearing_tangential.add_to(f, -ft);
             if let Some(pr) = probe.as_deref_mut() {
                 pr.planet_bearing_force[n] = [fr, ft];
+                pr.planet_bearing_balls[n] = (state.loaded_balls, state.max_ball_load);
+                if n == 0 {
+                    pr.bearing_stiffness[0] = state.radial_stiffness();
+                }
             }
-        }
-        if let Some(pr) = probe {
-            pr.bearing_stiffness[0] = self.planet_bearing.radial(k);
         }
     }
 
@@ -382,41 +374,37 @@ impl DynamicModel {
         q: &[f64],
         v: &[f64],
         f: &mut [f64],
-        mode: Stiffness,
         mut probe: Option<&mut Probe>,
     ) {
         let (s, c) = theta_c.sin_cos();
         for (b, central) in Central::ALL.into_iter().enumerate() {
             let i = central.offset();
             let r = self.system.radius[b];
-            let support = self.system.supports[b];
             let (x, y, u) = (q[i], q[i + 1], q[i + 2]);
             // Housing-frame displacement of the body centre.
             let (xh, yh) = (c * x - s * y, s * x + c * y);
-            let ring_mount = [support.translational, 0.0, 0.0, support.translational];
-            let (k, pre, weight) = match central {
-                Central::Ring => (ring_mount, [0.0; 2], [0.0; 2]),
-                Central::Carrier | Central::Sun => {
-                    let table = &self.central_bearing[usize::from(central == Central::Sun)];
-                    let (k, pre) = table.at(kin.angle, mode);
-                    (k, pre, table.load)
-                }
-            };
-            // Bearing force on the housing; the body's weight, which the
-            // static operating point put on this bearing, acts on the body.
-            let fxh = k[0] * xh + k[1] * yh + pre[0];
-            let fyh = k[2] * xh + k[3] * yh + pre[1];
-            let (gx, gy) = (weight[0] - fxh, weight[1] - fyh);
+            let state: SupportState = self.central_support[b].state(kin, xh, yh);
+            // Support force on the housing; the body's weight acts on the body.
+            let [fxh, fyh] = state.force;
+            let (gx, gy) = (self.weight[b][0] - fxh, self.weight[b][1] - fyh);
             // Damping of the housing-frame velocity R (v + Ω × x), back in the carrier frame.
-            let [ct, cu] = self.central_damping[b];
+            let ct = self.central_damping_scale[b] * state.mean_stiffness().sqrt();
             f[i] += c * gx + s * gy - ct * (v[i] - omega * y);
             f[i + 1] += -s * gx + c * gy - ct * (v[i + 1] + omega * x);
-            f[i + 2] -= support.torsional / (r * r) * u + cu * v[i + 2];
+            let torsional = self.system.supports[b].torsional;
+            f[i + 2] -= torsional / (r * r) * u + self.torsional_damping[b] * v[i + 2];
             if let Some(pr) = probe.as_deref_mut() {
                 pr.support_force[b] = [fxh, fyh];
+                let balls = (state.loaded_balls, state.max_ball_load);
                 match central {
-                    Central::Carrier => pr.bearing_stiffness[2] = self.central_bearing[0].radial(k),
-                    Central::Sun => pr.bearing_stiffness[1] = self.central_bearing[1].radial(k),
+                    Central::Carrier => {
+                        pr.bearing_stiffness[2] = state.radial_stiffness();
+                        pr.central_bearing_balls[1] = balls;
+                    }
+                    Central::Sun => {
+                        pr.bearing_stiffness[1] = state.radial_stiffness();
+                        pr.central_bearing_balls[0] = balls;
+                    }
                     Central::Ring => {}
                 }
             }
@@ -463,9 +451,11 @@ impl DynamicModel {
     }
 
     /// The static equilibrium under the input torque at constant relative
-    /// rate `rate`, with the mean stiffnesses or with the instantaneous ones
-    /// (and the transmission error) at angle 0: solves F(q) = 0 with the rigid
-    /// mode held by the carrier reaction. Returns q.
+    /// rate `rate`, with the mean mesh stiffnesses or with the instantaneous
+    /// ones (and the transmission error) at angle 0: F(q) = 0 for the
+    /// nonlinear forces, solved by damped Newton ([`super::equilibrium`])
+    /// with the rigid rotation held by the carrier reaction and pinned by
+    /// φᵀMq = 0. Returns q.
     pub fn static_equilibrium(
         &self,
         rate: f64,
@@ -473,57 +463,49 @@ impl DynamicModel {
         stiffness: Stiffness,
     ) -> Result<Vec<f64>, ModelError> {
         let n = self.dofs();
-        let kin = Kinematics {
-            angle: 0.0,
-            rate,
-            acceleration: 0.0,
+        let inputs = Inputs {
+            kinematics: Kinematics {
+                angle: 0.0,
+                rate,
+                acceleration: 0.0,
+            },
+            input_torque,
+            stiffness,
         };
         let zero = vec![0.0; n];
-        let force = |q: &[f64]| {
-            let mut acc = vec![0.0; n];
-            self.accelerations(
-                &Inputs {
-                    kinematics: kin,
-                    input_torque,
-                    stiffness,
-                },
-                q,
-                &zero,
-                &mut acc,
-                None,
-            );
-            DVector::from_iterator(n, acc.iter().zip(&self.inv_mass).map(|(a, w)| a / w))
-        };
-        // The forces are affine in q: F(q) = F0 − K q, K from unit displacements.
-        let f0 = force(&zero);
-        let mut k = DMatrix::zeros(n, n);
-        let mut e = vec![0.0; n];
-        for j in 0..n {
-            e[j] = 1e-6;
-            k.set_column(j, &((&f0 - force(&e)) / 1e-6));
-            e[j] = 0.0;
-        }
-        // The rigid projection makes K singular along the rigid mode; pin that
-        // direction by adding M φ φᵀ M (φᵀ M q = 0 at the solution).
-        if let Some(phi) = &self.rigid {
-            let mphi: Vec<f64> = phi.iter().zip(&self.inv_mass).map(|(p, w)| p / w).collect();
-            let scale = k.diagonal().amax();
-            for i in 0..n {
-                for j in 0..n {
-                    k[(i, j)] += scale * mphi[i] * mphi[j];
+        // Pinning stiffness along the rigid rotation, of the meshes' order.
+        let pin = self.system.mesh_stiffness[0].max(self.system.mesh_stiffness[1]);
+        let mphi: Option<Vec<f64>> = self
+            .rigid
+            .as_ref()
+            .map(|phi| phi.iter().zip(&self.inv_mass).map(|(p, w)| p / w).collect());
+        let residual = |q: &[f64], r: &mut [f64]| {
+            self.accelerations(&inputs, q, &zero, r, None);
+            for (x, w) in r.iter_mut().zip(&self.inv_mass) {
+                *x /= w;
+            }
+            if let Some(mphi) = &mphi {
+                let c: f64 = mphi.iter().zip(q).map(|(a, b)| a * b).sum();
+                for (x, m) in r.iter_mut().zip(mphi) {
+                    *x -= pin * c * m;
                 }
             }
-        }
-        let q = k.lu().solve(&f0).ok_or_else(|| {
-            invalid(
-                "no static equilibrium: the stiffness matrix is singular (a body without support?)"
-                    .into(),
-            )
-        })?;
-        if q.iter().any(|x| !x.is_finite()) {
-            return Err(invalid("static equilibrium is not finite".into()));
-        }
-        Ok(q.as_slice().to_vec())
+        };
+        // Forces of the problem: the torque through the sun's teeth, the weights.
+        let weights = self.weight.iter().map(|w| w[1].abs()).fold(0.0, f64::max);
+        let scale = (input_torque.abs() / self.system.radius[2])
+            .max(weights)
+            .max(1.0);
+        let speed = rate / (1.0 - self.system.geometry.carrier_speed(1.0));
+        let guess = self.static_guess(speed, input_torque);
+        super::equilibrium::solve(residual, guess, 1e-10, 1e-9 * scale).map_err(|e| {
+            invalid(format!(
+                "no static equilibrium found at input torque {input_torque} N.m and input speed {} rad/s: a force residual of {:e} N is left after {} iterations",
+                speed,
+                e.residual,
+                e.iterations
+            ))
+        })
     }
 
     /// Projects the rigid-body motion out of a state vector (q or q').
@@ -548,22 +530,50 @@ impl DynamicModel {
             mesh_force: vec![[0.0; 2]; n],
             mesh_stiffness: vec![[0.0; 2]; n],
             planet_bearing_force: vec![[0.0; 2]; n],
+            planet_bearing_balls: vec![(0, 0.0); n],
             ..Probe::default()
         }
     }
 }
 
+/// The rigid-body rotation normalised to φᵀMφ = 1, if sun and carrier are
+/// both torsionally free (and the ring is held: the kinematics of the time
+/// response keep the ring still).
+fn rigid_mode(sys: &PlanetarySystem, m: &DVector<f64>) -> Result<Option<Vec<f64>>, ModelError> {
+    let torsional = |c: Central| sys.supports[c as usize].torsional;
+    let free = |c: Central| torsional(c) == 0.0;
+    if free(Central::Ring) && (free(Central::Sun) || free(Central::Carrier)) {
+        return Err(invalid(
+            "the set has more than one rigid-body mode (the ring and the sun or the carrier torsionally free): hold the ring (ring.torsional_stiffness > 0)".into(),
+        ));
+    }
+    if !(free(Central::Sun) && free(Central::Carrier)) {
+        return Ok(None);
+    }
+    let mut phi = sys.rigid_rotation();
+    let norm = phi
+        .iter()
+        .zip(m.iter())
+        .map(|(p, mass)| p * p * mass)
+        .sum::<f64>()
+        .sqrt();
+    phi.iter_mut().for_each(|p| *p /= norm);
+    Ok(Some(phi))
+}
+
 /// Damping coefficients from the damping ratios.
 struct Damping {
     mesh: [f64; 2],
-    planet_bearing: f64,
-    central: [[f64; 2]; 3],
+    planet_scale: f64,
+    central_scale: [f64; 3],
+    torsional: [f64; 3],
 }
 
 impl Damping {
     /// Mesh: c = 2ζ√(k̄ m_e), m_e = 1/(Σ 1/m_u) of the two bodies' u-masses
     /// I/r² (the ring as held: its u-mass plus none). Supports: c = 2ζ√(k m)
-    /// with the supported body's mass (I/r² for torsion).
+    /// with the supported body's mass (I/r² for torsion); for the bearings,
+    /// k is their current tangent stiffness, so only 2ζ√m is kept here.
     fn new(p: &Params, sys: &PlanetarySystem, m: &DVector<f64>) -> Damping {
         let um = |c: Central| m[c.offset() + 2];
         let up = m[planet_offset(0) + 2];
@@ -575,95 +585,14 @@ impl Damping {
                 * (sys.mesh_stiffness[1] * pair(um(Central::Ring), up)).sqrt(),
         ];
         let zb = p.bearing_damping_ratio;
-        let central = Central::ALL.map(|c| {
-            let s = sys.supports[c as usize];
-            let r = sys.radius[c as usize];
-            [
-                2.0 * zb * (s.translational * m[c.offset()]).sqrt(),
-                2.0 * zb * (s.torsional / (r * r) * um(c)).sqrt(),
-            ]
-        });
         Damping {
             mesh,
-            planet_bearing: 2.0 * zb * (sys.planet_bearing * m[planet_offset(0)]).sqrt(),
-            central,
+            planet_scale: 2.0 * zb * m[planet_offset(0)].sqrt(),
+            central_scale: Central::ALL.map(|c| 2.0 * zb * m[c.offset()].sqrt()),
+            torsional: Central::ALL.map(|c| {
+                let r = sys.radius[c as usize];
+                2.0 * zb * (sys.supports[c as usize].torsional / (r * r) * um(c)).sqrt()
+            }),
         }
     }
-}
-
-/// Bearing tables of carrier, planet and sun bearings.
-fn bearing_tables(p: &Params, sys: &PlanetarySystem) -> Result<[BearingTable; 3], ModelError> {
-    if p.bearing_model == BearingModel::Constant {
-        return Ok([
-            BearingTable::constant(sys.supports[0].translational),
-            BearingTable::constant(sys.planet_bearing),
-            BearingTable::constant(sys.supports[2].translational),
-        ]);
-    }
-    let g = &sys.geometry;
-    // θ' per unit input speed: 1 − ω_c/ω_s.
-    let relative = 1.0 - g.carrier_speed(1.0);
-    // The cage turns with the input speed: its angle per radian of θ is a
-    // kinematic ratio, the same at every speed (so a run from standstill
-    // has its ball passes too).
-    let unit = Params {
-        operating_input_speed: 1.0,
-        ..p.clone()
-    };
-    let kinematic = operating_points(&unit, g, &sys.bodies);
-    let mut tables = Vec::new();
-    for (op, unit_op) in operating_points(p, g, &sys.bodies)
-        .into_iter()
-        .zip(kinematic)
-    {
-        let name = op.support.name();
-        let passage = op
-            .bearing
-            .stiffness_over_ball_passage(op.load, op.centrifugal_force(), BEARING_SAMPLES)
-            .map_err(|e| invalid(format!("{name} bearing: {e}")))?;
-        let loaded = match unit_op.loaded_ring {
-            LoadedRing::Inner => unit_op.inner_speed,
-            LoadedRing::Outer => unit_op.outer_speed,
-        };
-        // Cage angle relative to the loaded ring per radian of θ (θ' = ω_s − ω_c).
-        let ratio = (unit_op.cage_speed() - loaded) / relative;
-        let k: Vec<[f64; 4]> = passage
-            .stiffness
-            .iter()
-            .map(|m| [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]])
-            .collect();
-        let pre = passage
-            .stiffness
-            .iter()
-            .zip(&passage.displacement)
-            .map(|(m, d)| {
-                let kd = m * d;
-                [op.load.x - kd.x, op.load.y - kd.y]
-            })
-            .collect();
-        tables.push((
-            op.support,
-            BearingTable {
-                spacing: 2.0 * PI / f64::from(op.bearing.balls),
-                ratio,
-                k,
-                p: pre,
-                load_direction: [passage.load_direction.x, passage.load_direction.y],
-                load: [op.load.x, op.load.y],
-            },
-        ));
-    }
-    let take = |s: crate::system::Support| {
-        tables
-            .iter()
-            .find(|(t, _)| *t == s)
-            .map(|(_, b)| b.clone())
-            .expect("all three bearings are built")
-    };
-    use crate::system::Support;
-    Ok([
-        take(Support::Carrier),
-        take(Support::Planet),
-        take(Support::Sun),
-    ])
 }

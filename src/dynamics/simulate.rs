@@ -62,25 +62,67 @@ impl Segment {
         )
     }
 
-    /// The first time after `t` when the angle reaches `target` (≥ angle at t), if within the segment.
-    fn time_of_angle(&self, target: f64) -> Option<f64> {
+    /// θ'' over the segment [rad/s²].
+    fn angular_acceleration(&self) -> f64 {
         let span = self.t1 - self.t0;
-        let alpha = if span > 0.0 {
+        if span > 0.0 {
             (self.rate1 - self.rate0) / span
         } else {
             0.0
+        }
+    }
+
+    /// The end of the stretch from `t` over which the angle moves one way:
+    /// the instant the rate passes through zero, or the segment's end.
+    fn monotone_until(&self, t: f64) -> f64 {
+        let alpha = self.angular_acceleration();
+        if alpha != 0.0 {
+            let turn = self.t0 - self.rate0 / alpha;
+            if turn > t && turn < self.t1 {
+                return turn;
+            }
+        }
+        self.t1
+    }
+
+    /// The direction the angle moves in just after `t`: +1, −1, or 0 at rest.
+    fn direction(&self, t: f64) -> f64 {
+        let (kin, _) = self.kinematics(t);
+        if kin.rate != 0.0 {
+            kin.rate.signum()
+        } else {
+            let alpha = self.angular_acceleration();
+            if alpha != 0.0 {
+                alpha.signum()
+            } else {
+                0.0
+            }
+        }
+    }
+
+    /// The instant in [t, until] when the angle, moving one way over that
+    /// stretch, reaches `target`, if it does.
+    fn time_of_angle(&self, t: f64, until: f64, target: f64) -> Option<f64> {
+        let alpha = self.angular_acceleration();
+        let (kin, _) = self.kinematics(t);
+        let c = target - kin.angle;
+        // kin.angle + r τ + ½ α τ² = target: the root of the monotone branch,
+        // in the form without cancellation.
+        let r = kin.rate;
+        let disc = r * r + 2.0 * alpha * c;
+        if disc < 0.0 {
+            return None;
+        }
+        let denom = r + r.signum() * disc.sqrt();
+        let tau = if denom != 0.0 {
+            2.0 * c / denom
+        } else if alpha != 0.0 {
+            // From rest: ½ α τ² = c.
+            (2.0 * c / alpha).max(0.0).sqrt()
+        } else {
+            return None;
         };
-        let c = target - self.angle0;
-        let disc = self.rate0 * self.rate0 + 2.0 * alpha * c;
-        if c < 0.0 || disc < 0.0 {
-            return None;
-        }
-        let denom = self.rate0 + disc.sqrt();
-        if denom <= 0.0 {
-            return None;
-        }
-        let tau = 2.0 * c / denom;
-        (tau <= span).then_some(self.t0 + tau)
+        (tau >= 0.0 && t + tau <= until).then_some(t + tau)
     }
 }
 
@@ -132,13 +174,13 @@ impl Simulation {
         let scale = q0.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-9);
         // Absolute tolerances on the scale of the static deflection, and of
         // the velocity of such a displacement at the mesh frequency.
-        let mesh_rate = (rate * model.system.geometry.sun.teeth as f64).max(1.0);
+        let mesh_rate = (rate.abs() * model.system.geometry.sun.teeth as f64).max(1.0);
         let mut atol = vec![p.simulation_tolerance * scale; n];
         atol.extend(vec![p.simulation_tolerance * scale * mesh_rate; n]);
         let mut y = q0.clone();
         y.extend(vec![0.0; n]);
         // A step never spans more than a tenth of a mesh cycle.
-        let h_max = if rate > 0.0 {
+        let h_max = if rate != 0.0 {
             0.1 * 2.0 * std::f64::consts::PI / mesh_rate
         } else {
             1e-4
@@ -151,7 +193,7 @@ impl Simulation {
             // A thousand times the static deflection, and never below 0.1 mm,
             // far beyond the backlash where the linear mesh model holds.
             divergence_limit: (1e3 * scale).max(1e-4),
-            compliance_per_torque: compliance_per_torque(&model, rate)?,
+            compliance_per_torque: compliance_per_torque(&model),
             probe: model.probe(),
             acc: vec![0.0; n],
             state: vec![0.0; 2 * n],
@@ -296,9 +338,9 @@ impl Simulation {
         budget: Option<u64>,
         mut sample: impl FnMut(&Sample<'_>),
     ) -> Result<(), SimulationError> {
-        if !(input_speed.is_finite() && input_speed >= 0.0 && input_torque.is_finite()) {
+        if !(input_speed.is_finite() && input_torque.is_finite()) {
             return Err(SimulationError::Input(format!(
-                "inputs must be finite with a non-negative speed: input_speed = {input_speed} rad/s, input_torque = {input_torque} N.m"
+                "inputs must be finite: input_speed = {input_speed} rad/s, input_torque = {input_torque} N.m"
             )));
         }
         let t0 = self.solver.t;
@@ -334,7 +376,7 @@ impl Simulation {
                 }
             }
             let (stop, jump) = match self.next_event(self.solver.t) {
-                Some(te) if te < t_end => (te, true),
+                Some((te, jump)) if te < t_end => (te, jump),
                 _ => (t_end, false),
             };
             let seg = self.segment;
@@ -391,22 +433,38 @@ impl Simulation {
         Ok(())
     }
 
-    /// The next mesh event after `t`, from the current segment's kinematics.
-    fn next_event(&self, t: f64) -> Option<f64> {
+    /// The next instant after `t` to stop at: a mesh event (`true`), or the
+    /// instant the sun's relative rotation turns round (`false`: no jump, but
+    /// the events ahead change direction).
+    fn next_event(&self, t: f64) -> Option<(f64, bool)> {
+        let until = self.segment.monotone_until(t);
+        let direction = self.segment.direction(t);
+        let turn = (until < self.segment.t1).then_some((until, false));
+        if direction == 0.0 || self.events.is_empty() {
+            return turn;
+        }
         let (kin, _) = self.segment.kinematics(t);
         let cycles = self.model.mesh_position(kin.angle);
         let base = cycles.floor();
         // Strictly ahead, with a margin against landing on the same event twice.
         let margin = 1e-9;
-        let next = self
-            .events
-            .iter()
-            .map(|&e| base + e)
-            .chain(self.events.iter().map(|&e| base + 1.0 + e))
-            .find(|&x| x > cycles + margin)?;
+        let candidates =
+            (-1..=1).flat_map(|k| self.events.iter().map(move |&e| base + k as f64 + e));
+        let next = if direction > 0.0 {
+            candidates
+                .filter(|&x| x > cycles + margin)
+                .fold(f64::INFINITY, f64::min)
+        } else {
+            candidates
+                .filter(|&x| x < cycles - margin)
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
         let angle =
             next * 2.0 * std::f64::consts::PI / f64::from(self.model.system.geometry.sun.teeth);
-        self.segment.time_of_angle(angle)
+        match self.segment.time_of_angle(t, until, angle) {
+            Some(te) => Some((te, true)),
+            None => turn,
+        }
     }
 
     fn emit(&mut self, t: f64, sample: &mut impl FnMut(&Sample<'_>)) {
@@ -431,14 +489,14 @@ impl Simulation {
     }
 }
 
-/// The largest static displacement per N·m of input torque [m/(N·m)], from
-/// the mean-stiffness equilibria at 1 N·m and at none.
-fn compliance_per_torque(model: &DynamicModel, rate: f64) -> Result<f64, SystemError> {
-    let a = model.static_equilibrium(rate, 1.0, Stiffness::Mean)?;
-    let b = model.static_equilibrium(rate, 0.0, Stiffness::Mean)?;
-    Ok(a.iter()
-        .zip(&b)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs())))
+/// A bound on the static displacement per N·m of input torque [m/(N·m)]:
+/// the mesh deflection of the torque shared by the planets on a tenth of the
+/// softer mean mesh stiffness (the supports are stiffer than that at any
+/// load that deflects them). Only the divergence check uses it.
+fn compliance_per_torque(model: &DynamicModel) -> f64 {
+    let sys = &model.system;
+    let k = 0.1 * sys.mesh_stiffness[0].min(sys.mesh_stiffness[1]);
+    1.0 / (sys.planets.len() as f64 * sys.radius[2] * k)
 }
 
 /// A run's sampled outputs after the settling time.

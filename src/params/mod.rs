@@ -436,8 +436,8 @@ define_params! {
     carrier_bearing_clearance: f64 = 0.0, "carrier.bearing.clearance", "m", [-50e-6, 200e-6],
         "Diametral clearance of the carrier bearing; negative is a preload";
     // Operating point -----------------------------------------------------------
-    operating_input_speed: f64 = 1000.0 * 2.0 * PI / 60.0, "operating.input_speed", "rad/s", [0.0, 2000.0],
-        "Sun (input) speed; the ring is fixed";
+    operating_input_speed: f64 = 1000.0 * 2.0 * PI / 60.0, "operating.input_speed", "rad/s", [-2000.0, 2000.0],
+        "Sun (input) speed, either sign; the ring is fixed";
     operating_input_torque: f64 = 30.0, "operating.input_torque", "N.m", [-1e5, 1e5],
         "Input torque on the sun";
     operating_gravity: f64 = 9.81, "operating.gravity", "m/s2", [0.0, 100.0],

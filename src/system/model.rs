@@ -334,6 +334,28 @@ impl PlanetarySystem {
         k
     }
 
+    /// The rigid-body rotation of the set with the ring held, in closed form
+    /// from the kinematics (physics.md §6), not from an eigen-solver: the
+    /// carrier turns by u_c = a θ_c, each planet's pin carries it along
+    /// (η = u_c, ζ = 0), the ring mesh then turns the planet by
+    /// u_p = −u_c cos α_r and the sun mesh asks u_s = u_c (cos α_s + cos α_r),
+    /// which is θ_s/θ_c = (r_b,s + r_b,r)/r_b,s = 1 + z_r/z_s. No spring
+    /// deflects, whatever state the bearings and meshes are in. Unscaled
+    /// (carrier u = 1).
+    pub fn rigid_rotation(&self) -> Vec<f64> {
+        let g = &self.geometry;
+        let (a_s, a_r) = (g.sun_planet.pressure_angle, g.ring_planet.pressure_angle);
+        let mut phi = vec![0.0; self.dofs()];
+        phi[Central::Carrier.offset() + 2] = 1.0;
+        phi[Central::Sun.offset() + 2] = a_s.cos() + a_r.cos();
+        for n in 0..self.planets.len() {
+            let p = planet_offset(n);
+            phi[p + 1] = 1.0;
+            phi[p + 2] = -a_r.cos();
+        }
+        phi
+    }
+
     /// The stiffness matrix K_b + K̄_m with the mean mesh stiffnesses.
     pub fn stiffness_matrix(&self) -> DMatrix<f64> {
         let n = self.dofs();
@@ -443,12 +465,10 @@ fn bearing_stiffnesses(
             .bearing
             .stiffness_over_ball_passage(op.load, op.centrifugal_force(), 16)
             .map_err(|e| SystemError::Invalid(format!("{name} bearing: {e}")))?;
+        // An unloaded bearing inside its clearance has no stiffness: the
+        // modal model shows it as such (zero-frequency modes); the time
+        // response evaluates the ball contacts themselves.
         *slot = passage.mean_radial_stiffness();
-        if *slot <= 0.0 {
-            return Err(SystemError::Invalid(format!(
-                "{name} bearing carries no load at this operating point and has no stiffness: give it a preload ({name}.bearing.clearance < 0) or use bearing.model = \"constant\""
-            )));
-        }
     }
     Ok(k)
 }
