@@ -1,15 +1,24 @@
-//! Static equilibrium of the nonlinear forces: damped Newton
-//! (Levenberg–Marquardt) with a finite-difference Jacobian.
+//! Static equilibrium of the nonlinear forces: Newton's method with a line
+//! search on the potential energy, from a finite-difference Jacobian.
 //!
-//! The contact forces are piecewise smooth (balls and flanks entering and
-//! leaving contact, Hertz's δ^{3/2} with a zero tangent at first touch), so
-//! plain Newton can stall where a direction has no stiffness yet. The damped
-//! step (JᵀJ + μ diag(JᵀJ) + μ ε I) Δ = −JᵀR moves along the residual's
-//! descent where the Jacobian is singular and becomes Newton's step near the
-//! solution; a step is kept only if it lowers |R|.
+//! The static forces are conservative (springs, Hertzian contacts, constant
+//! loads, the centrifugal field at rest in the carrier frame), R(q) = −∇Π(q),
+//! and Π is convex but for the small centrifugal softening. The contacts make
+//! it only piecewise smooth: balls and flanks enter and leave contact, a ring
+//! floats in its clearance, a planet inside its backlash, Hertz's δ^{3/2} has
+//! no stiffness at first touch. A least-squares method on |R| stalls in such
+//! flat valleys; descending Π does not. Each iteration takes the Newton
+//! direction of the regularised stiffness (H + μD)Δ = R, H = −∂R/∂q, and
+//! minimises Π along it by a root search on Π's slope −R(q + sΔ)·Δ, which
+//! needs only the residual.
+
+use nalgebra::DMatrix;
 
 /// Iterations allowed.
-const MAX_ITERATIONS: usize = 400;
+const MAX_ITERATIONS: usize = 200;
+
+/// Bisections of one line search.
+const LINE_SEARCH_STEPS: usize = 60;
 
 /// Why the equilibrium was not found.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,64 +37,108 @@ pub fn solve(
     step: f64,
     tolerance: f64,
 ) -> Result<Vec<f64>, NoEquilibrium> {
-    use nalgebra::{DMatrix, DVector};
     let n = guess.len();
     let mut q = guess;
     let mut r = vec![0.0; n];
     residual(&q, &mut r);
-    let norm = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>().sqrt();
     let worst = |r: &[f64]| r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let mut mu = 1e-6;
     let mut trial = vec![0.0; n];
     let mut r_trial = vec![0.0; n];
     for iteration in 0..MAX_ITERATIONS {
         if worst(&r) <= tolerance {
             return Ok(q);
         }
-        let mut jac = DMatrix::zeros(n, n);
+        // H = −∂R/∂q by forward differences, symmetrised (Π's Hessian).
+        let mut h = DMatrix::zeros(n, n);
         for j in 0..n {
             trial.copy_from_slice(&q);
             trial[j] += step;
             residual(&trial, &mut r_trial);
             for i in 0..n {
-                jac[(i, j)] = (r_trial[i] - r[i]) / step;
+                h[(i, j)] = -(r_trial[i] - r[i]) / step;
             }
         }
-        let jtj = jac.transpose() * &jac;
-        let jtr = jac.transpose() * DVector::from_column_slice(&r);
-        let floor = jtj.diagonal().amax() * 1e-12;
-        let mut improved = false;
-        while mu < 1e12 {
-            let mut a = jtj.clone();
-            for i in 0..n {
-                a[(i, i)] += mu * (jtj[(i, i)] + floor);
-            }
-            let Some(delta) = a.lu().solve(&jtr) else {
-                mu *= 10.0;
-                continue;
-            };
-            for i in 0..n {
-                trial[i] = q[i] - delta[i];
-            }
-            residual(&trial, &mut r_trial);
-            if norm(&r_trial) < norm(&r) && r_trial.iter().all(|x| x.is_finite()) {
-                q.copy_from_slice(&trial);
-                r.copy_from_slice(&r_trial);
-                mu = (mu / 10.0).max(1e-12);
-                improved = true;
-                break;
-            }
-            mu *= 10.0;
-        }
-        if !improved {
+        let h = (&h + h.transpose()) * 0.5;
+        let Some(delta) = descent_direction(&h, &r) else {
             return Err(NoEquilibrium {
                 residual: worst(&r),
                 iterations: iteration,
             });
+        };
+        let slope = |s: f64, trial: &mut [f64], r_trial: &mut [f64]| {
+            for i in 0..n {
+                trial[i] = q[i] + s * delta[i];
+            }
+            residual(trial, r_trial);
+            r_trial.iter().zip(&delta).map(|(a, b)| a * b).sum::<f64>()
+        };
+        let s = line_minimum(|s| slope(s, &mut trial, &mut r_trial));
+        for i in 0..n {
+            q[i] += s * delta[i];
+        }
+        residual(&q, &mut r);
+        if !r.iter().all(|x| x.is_finite()) {
+            break;
         }
     }
     Err(NoEquilibrium {
         residual: worst(&r),
         iterations: MAX_ITERATIONS,
     })
+}
+
+/// The regularised Newton direction (H + μD)Δ = R with the smallest μ ≥ 0
+/// (D: H's diagonal, floored) that makes it a descent direction of Π.
+fn descent_direction(h: &DMatrix<f64>, r: &[f64]) -> Option<Vec<f64>> {
+    let n = r.len();
+    let scale = h.diagonal().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if scale == 0.0 || !scale.is_finite() {
+        return None;
+    }
+    let rv = nalgebra::DVector::from_column_slice(r);
+    let mut mu = 0.0;
+    while mu < 1e8 {
+        let mut a = h.clone();
+        for i in 0..n {
+            a[(i, i)] += mu * h[(i, i)].abs().max(1e-9 * scale) + 1e-14 * scale;
+        }
+        if let Some(d) = a.cholesky().map(|c| c.solve(&rv)) {
+            if d.dot(&rv) > 0.0 {
+                return Some(d.as_slice().to_vec());
+            }
+        }
+        mu = if mu == 0.0 { 1e-8 } else { mu * 10.0 };
+    }
+    None
+}
+
+/// The step s > 0 along a descent direction where the slope of Π,
+/// −`slope(s)`, vanishes: s = 1 (Newton) if Π still falls there, else the
+/// root of the decreasing `slope` by bisection in [0, 1]; a step beyond 1
+/// while Π keeps falling at twice the Newton step.
+fn line_minimum(mut slope: impl FnMut(f64) -> f64) -> f64 {
+    let g0 = slope(0.0);
+    let at_one = slope(1.0);
+    if at_one >= 0.0 {
+        // Π still falls at the Newton step: go further while it does.
+        let mut s = 1.0;
+        while s < 64.0 && slope(2.0 * s) > 0.0 {
+            s *= 2.0;
+        }
+        return s;
+    }
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..LINE_SEARCH_STEPS {
+        let mid = 0.5 * (lo + hi);
+        let g = slope(mid);
+        if g > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if g.abs() <= 1e-3 * g0 {
+            return mid;
+        }
+    }
+    0.5 * (lo + hi)
 }

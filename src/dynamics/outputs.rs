@@ -122,6 +122,21 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
             ));
         }
     }
+    let bearings = (1..=planets)
+        .map(|n| (format!("planet[{n}]"), format!("planet {n}")))
+        .chain(["sun", "carrier"].map(|b| (b.to_string(), b.to_string())));
+    for (key, what) in bearings {
+        out.push(spec(
+            format!("bearing.{key}.loaded_balls"),
+            "1",
+            format!("number of balls of the {what} bearing in contact with the inner race"),
+        ));
+        out.push(spec(
+            format!("bearing.{key}.max_ball_load"),
+            "N",
+            format!("largest inner-race ball load of the {what} bearing"),
+        ));
+    }
     for body in ["planet", "sun", "carrier"] {
         out.push(spec(
             format!("bearing.{body}.stiffness"),
@@ -155,8 +170,9 @@ pub struct OutputInputs<'a> {
     pub v: &'a [f64],
     pub a: &'a [f64],
     pub probe: &'a Probe,
-    /// Static ring-mesh force of each planet, subtracted in the sensor path [N].
-    pub static_ring_force: &'a [f64],
+    /// Input torque at this instant [N·m]: its static ring-mesh force is
+    /// subtracted in the sensor path.
+    pub input_torque: f64,
     /// Sensor angle and planet-pass window half width [rad].
     pub sensor: (f64, f64),
 }
@@ -224,6 +240,14 @@ pub fn evaluate_outputs(x: &OutputInputs<'_>, out: &mut Vec<f64>) {
     for (central, _) in CENTRAL {
         out.extend(x.probe.support_force[central as usize]);
     }
+    let balls = x
+        .probe
+        .planet_bearing_balls
+        .iter()
+        .chain(&x.probe.central_bearing_balls);
+    for &(loaded, max_load) in balls {
+        out.extend([f64::from(loaded), max_load]);
+    }
     out.extend(x.probe.bearing_stiffness);
     out.push(sensor_acceleration(x, theta_c, ring_housing_acc));
     let uc = Central::Carrier.offset() + 2;
@@ -246,6 +270,11 @@ fn sensor_acceleration(x: &OutputInputs<'_>, theta_c: f64, ring_acc: (f64, f64))
     let (angle, half) = x.sensor;
     let sys = &x.model.system;
     let own = ring_acc.0 * angle.cos() + ring_acc.1 * angle.sin();
+    // The static ring-mesh force of the current torque, shared equally: the
+    // planet's moment balance about its centre makes it the sun-mesh force
+    // T/(N r_b,s), both acting on the planet's base circle. An accelerometer
+    // sees only what varies about it.
+    let static_force = x.input_torque / (sys.planets.len() as f64 * sys.radius[2]);
     let path: f64 = sys
         .planets
         .iter()
@@ -256,7 +285,7 @@ fn sensor_acceleration(x: &OutputInputs<'_>, theta_c: f64, ring_acc: (f64, f64))
                 return 0.0;
             }
             let w = 0.5 * (1.0 + (PI * d / half).cos());
-            w * (x.probe.mesh_force[n][1] - x.static_ring_force[n]) / sys.bodies.ring.mass
+            w * (x.probe.mesh_force[n][1] - static_force) / sys.bodies.ring.mass
         })
         .sum();
     own + path

@@ -134,8 +134,6 @@ pub struct Simulation {
     segment: Segment,
     /// Sun-mesh positions within a cycle where the stiffness jumps.
     events: Vec<f64>,
-    /// Static ring-mesh force per planet [N].
-    static_ring_force: Vec<f64>,
     sensor: (f64, f64),
     /// Largest displacement magnitude before the run counts as diverged [m].
     divergence_limit: f64,
@@ -186,9 +184,8 @@ impl Simulation {
             1e-4
         };
         let solver = Dopri5::new(0.0, y, p.simulation_tolerance, atol, h_max);
-        let mut sim = Simulation {
+        Ok(Simulation {
             events: model.event_fractions(),
-            static_ring_force: vec![0.0; model.system.planets.len()],
             sensor: (p.sensor_angle, p.sensor_window),
             // A thousand times the static deflection, and never below 0.1 mm,
             // far beyond the backlash where the linear mesh model holds.
@@ -209,25 +206,7 @@ impl Simulation {
             },
             model,
             solver,
-        };
-        let zero = vec![0.0; n];
-        let kin = Kinematics {
-            angle: 0.0,
-            rate,
-            acceleration: 0.0,
-        };
-        // The sensor path carries the ring-mesh force about its static mean:
-        // the force of the mean-stiffness equilibrium.
-        let (model, probe, acc) = (&sim.model, &mut sim.probe, &mut sim.acc);
-        let q_mean = model.static_equilibrium(rate, torque, Stiffness::Mean)?;
-        let inputs = Inputs {
-            kinematics: kin,
-            input_torque: torque,
-            stiffness: Stiffness::Mean,
-        };
-        model.accelerations(&inputs, &q_mean, &zero, acc, Some(probe));
-        sim.static_ring_force = sim.probe.mesh_force.iter().map(|f| f[1]).collect();
-        Ok(sim)
+        })
     }
 
     pub fn time(&self) -> f64 {
@@ -296,7 +275,7 @@ impl Simulation {
                 v,
                 a: &self.acc,
                 probe: &self.probe,
-                static_ring_force: &self.static_ring_force,
+                input_torque: torque,
                 sensor: self.sensor,
             },
             &mut self.values,

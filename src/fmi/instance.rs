@@ -972,7 +972,8 @@ fn derive(p: &Params, gears: &crate::gear::GearSetStiffness) -> Result<Derived, 
     let sys = PlanetarySystem::new(p, gears).map_err(|e| e.to_string())?;
     let modal = modal_analysis(&sys).frequencies_hz;
     let g: &PlanetaryGeometry = &gears.geometry;
-    let ws = p.operating_input_speed;
+    // Frequencies are rates of events: the same for either sense of rotation.
+    let ws = p.operating_input_speed.abs();
     let (fs, fc) = (ws / (2.0 * PI), g.carrier_speed(ws) / (2.0 * PI));
     let n = f64::from(g.planet_count);
     let bearing = operating_points(p, g, &Bodies::new(p, g))

@@ -325,8 +325,12 @@ define_params! {
         "Sun–planet mesh stiffness used when mesh.model = constant";
     mesh_ring_planet_stiffness: f64 = 6.0e8, "mesh.ring_planet_stiffness", "N/m", [1e5, 1e12],
         "Ring–planet mesh stiffness used when mesh.model = constant";
+    mesh_sun_planet_backlash: f64 = 125e-6, "mesh.sun_planet_backlash", "m", [0.0, 1e-3],
+        "Normal backlash of each sun–planet mesh along its line of action (default: ISO/TR 10064-2's j_bn,min = (2/3)(0.06 + 0.0005 a + 0.03 m_n) mm for a = 76.1 mm, m_n = 3 mm); no force inside it";
+    mesh_ring_planet_backlash: f64 = 125e-6, "mesh.ring_planet_backlash", "m", [0.0, 1e-3],
+        "Normal backlash of each ring–planet mesh along its line of action (default as the sun–planet mesh's)";
     bearing_model: BearingModel = BearingModel::Hertz, "bearing.model", "1", [0, 0],
-        "Bearing stiffness model: hertz (ball bearings at the operating point) or constant";
+        "Bearing stiffness model: hertz (ball contacts evaluated ball by ball) or constant";
     sun_bearing_stiffness: f64 = 1.0e8, "sun.bearing_stiffness", "N/m", [0.0, 1e12],
         "Radial support stiffness of the sun used when bearing.model = constant";
     planet_bearing_stiffness: f64 = 1.0e8, "planet.bearing_stiffness", "N/m", [1e3, 1e12],

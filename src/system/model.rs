@@ -92,8 +92,16 @@ impl<const K: usize> Deflection<K> {
 pub struct PlanetSprings {
     /// Planet position angle ψ_n [rad].
     pub angle: f64,
+    /// Drive-flank deflections along the lines of action (compression positive).
     pub sun_mesh: Deflection<6>,
     pub ring_mesh: Deflection<6>,
+    /// Coast-flank deflections along the mirrored lines of action (the other
+    /// common tangents of the base circles), in the drive flank's sense: the
+    /// torsional terms are the drive flank's, the translational ones mirror
+    /// the pressure angle, so a rotation closes the coast gap as it opens the
+    /// drive flank.
+    pub sun_mesh_coast: Deflection<6>,
+    pub ring_mesh_coast: Deflection<6>,
     /// Bearing deflection along the planet's radial (ζ) direction.
     pub bearing_radial: Deflection<3>,
     /// Bearing deflection along the planet's tangential (η) direction.
@@ -110,32 +118,34 @@ impl PlanetSprings {
             Central::Sun.offset(),
             planet_offset(n),
         );
-        let psi_s = psi - alpha_s;
-        let psi_r = psi + alpha_r;
+        let sun = |alpha: f64| Deflection {
+            index: [s, s + 1, s + 2, p, p + 1, p + 2],
+            coeff: [
+                -(psi - alpha).sin(),
+                (psi - alpha).cos(),
+                1.0,
+                -alpha.sin(),
+                -alpha.cos(),
+                1.0,
+            ],
+        };
+        let ring = |alpha: f64| Deflection {
+            index: [r, r + 1, r + 2, p, p + 1, p + 2],
+            coeff: [
+                -(psi + alpha).sin(),
+                (psi + alpha).cos(),
+                1.0,
+                alpha.sin(),
+                -alpha.cos(),
+                -1.0,
+            ],
+        };
         PlanetSprings {
             angle: psi,
-            sun_mesh: Deflection {
-                index: [s, s + 1, s + 2, p, p + 1, p + 2],
-                coeff: [
-                    -psi_s.sin(),
-                    psi_s.cos(),
-                    1.0,
-                    -alpha_s.sin(),
-                    -alpha_s.cos(),
-                    1.0,
-                ],
-            },
-            ring_mesh: Deflection {
-                index: [r, r + 1, r + 2, p, p + 1, p + 2],
-                coeff: [
-                    -psi_r.sin(),
-                    psi_r.cos(),
-                    1.0,
-                    alpha_r.sin(),
-                    -alpha_r.cos(),
-                    -1.0,
-                ],
-            },
+            sun_mesh: sun(alpha_s),
+            ring_mesh: ring(alpha_r),
+            sun_mesh_coast: sun(-alpha_s),
+            ring_mesh_coast: ring(-alpha_r),
             bearing_radial: Deflection {
                 index: [c, c + 1, p],
                 coeff: [psi.cos(), psi.sin(), -1.0],
