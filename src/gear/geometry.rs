@@ -234,8 +234,47 @@ impl Mesh {
         }
     }
 
+    /// The coast constant C [base pitches]: for every driver tooth, the
+    /// progress of its drive-flank contact plus the progress of its
+    /// coast-flank contact, s_drive + s_coast = C.
+    ///
+    /// Both progresses are driver coordinates less `rho_start`, over p_b: on
+    /// the drive line of action and on the coast line, the other common
+    /// tangent of the base circles (the drive line mirrored about the line of
+    /// centres). The driver is external in both meshes. Angles about its
+    /// centre are counted from the line of centres, on the mesh side,
+    /// positive in the drive sense of rotation. Its tooth with centre line at
+    /// c has its drive flank's involute origin at c + α2 and meets the drive
+    /// line, which touches the base circle at −α_w, at
+    /// ρ = r_b1 (c + α2 + α_w); its coast flank, origin c − α2, meets the
+    /// mirrored line (tangent at +α_w) at ρ' = r_b1 (α_w + α2 − c). The sum
+    /// does not depend on c, and turning the driver moves the two contacts in
+    /// opposite senses:
+    ///
+    /// C = [2 r_b1 (α_w + α2) − 2 ρ_start] / p_b = (2 g_a + s_w1 cos α_w) / p_b,
+    ///
+    /// with g_a = r_b1 tan α_w − ρ_start the length of approach and
+    /// s_w1 = 2 r_w1 (α2 − inv α_w) the driver's tooth thickness (arc) on its
+    /// working pitch circle r_w1 = r_b1 / cos α_w.
+    ///
+    /// This is the tight mesh: the working centre distance is the
+    /// zero-backlash one (inv α_w from the profile shifts), so the driven
+    /// gear's coast flank touches the driver's at the same point. With a
+    /// normal backlash b, closing the gap makes the constant C + δ, δ from 0
+    /// (the driven gear turns on to take up the gap) to b/p_b (the driver
+    /// turns back); see [`crate::gear::MeshStiffness::coast_at`].
+    pub fn coast_constant(&self) -> f64 {
+        let rb = self.driver.base_radius;
+        2.0 * (rb * (self.pressure_angle + self.driver.base_half_angle()) - self.rho_start)
+            / self.base_pitch()
+    }
+
     /// Contact radii on driver and driven gear at mesh progress `s` base
     /// pitches from the start of contact.
+    ///
+    /// Both flanks: the teeth are symmetric and the coast line is the drive
+    /// line mirrored, so a coast contact at progress `s` (same driver
+    /// coordinate on the coast line) has the same radii.
     pub fn contact_radii(&self, s: f64) -> (f64, f64) {
         let rho = self.rho_start + s * self.base_pitch();
         (
