@@ -6,6 +6,13 @@
 //! that contains the cracked tooth. The mesh stiffness at any mesh position
 //! is then the sum over the (at most ⌈ε⌉) pairs in contact, each read from its
 //! table by linear interpolation: constant time per evaluation.
+//!
+//! Each tooth has two flanks ([`Flank`]): the drive flank, loaded in normal
+//! operation, and the coast flank, loaded when the torque reverses. The
+//! teeth are symmetric, so both flanks share the pair table; they differ in
+//! which pairs are in contact at a given mesh position (the coast contact
+//! runs backwards, [`Mesh::coast_constant`]) and in whether the crack acts
+//! ([`CrackedFlanks`]).
 
 use super::geometry::Mesh;
 use super::tooth::{Crack, CrackError, Material, Tooth};
@@ -64,13 +71,88 @@ pub fn pair_stiffness(mesh: &Mesh, driver: &Tooth, driven: &Tooth, hertz: f64, s
     1.0 / c
 }
 
+/// The flank of the teeth that carries the load.
+///
+/// The drive flank is loaded in normal operation, the driver pushing the
+/// driven gear along the drive line of action. The coast flank is the other
+/// flank of each tooth, loaded when the torque reverses (the driven gear
+/// pushes back), along the coast line of action: the other common tangent of
+/// the base circles, the drive line mirrored about the line of centres.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flank {
+    Drive,
+    Coast,
+}
+
+/// The flanks of the cracked tooth that the crack weakens.
+///
+/// A root crack grows from the fillet on the tension side of the tooth: the
+/// side of the loaded flank, which bending puts in tension. Loaded on its
+/// other flank, the tooth bends the other way, the cracked fillet is in
+/// compression and the crack faces close and carry the compressive stress
+/// (friction on the closed faces carries the shear): the tooth is then taken
+/// as healthy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CrackedFlanks {
+    /// The drive flank only; coast contacts see the healthy tooth. A sun or
+    /// ring tooth is loaded on its drive flank only, so its crack started on
+    /// the drive side and is closed whenever its coast flank is loaded.
+    Drive,
+    /// Both flanks. A planet tooth is loaded by the sun on one flank and
+    /// pushes the ring with the other (reversed bending in every turn), and
+    /// the planet's drive tables carry the crack in both meshes. A coast
+    /// contact loads one of those same flanks (the planet's sun-mesh coast
+    /// flank is its ring-mesh drive flank, and the reverse), so it sees the
+    /// same crack.
+    Both,
+}
+
+impl CrackedFlanks {
+    fn include(self, flank: Flank) -> bool {
+        self == CrackedFlanks::Both || flank == Flank::Drive
+    }
+}
+
+/// The cracked tooth of a mesh.
+#[derive(Debug, Clone, Copy)]
+pub struct MeshCrack {
+    pub member: CrackedMember,
+    pub crack: Crack,
+    pub flanks: CrackedFlanks,
+    /// Name of the cracked gear, for error messages.
+    pub gear: &'static str,
+}
+
+/// A tooth pair in contact on one flank.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ToothPair {
+    /// Driver tooth, 0 to z_driver − 1.
+    pub driver_tooth: u32,
+    /// Driven tooth, 0 to z_driven − 1.
+    pub driven_tooth: u32,
+    /// Progress s along the path of contact [base pitches]: the driver
+    /// coordinate less `rho_start` over p_b, on the drive or the coast line
+    /// (0 at the driven gear's tip, ε at the driver's). The argument of
+    /// [`PairTable::at`] and [`Mesh::contact_radii`] on both flanks.
+    pub progress: f64,
+}
+
 /// The stiffness model of one mesh: healthy and cracked pair tables.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeshStiffness {
     healthy: PairTable,
-    cracked: Option<(CrackedMember, PairTable)>,
+    cracked: Option<CrackedTable>,
     driver_teeth: u32,
     driven_teeth: u32,
+    /// [`Mesh::coast_constant`] [base pitches].
+    coast_constant: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct CrackedTable {
+    member: CrackedMember,
+    flanks: CrackedFlanks,
+    table: PairTable,
 }
 
 /// Inputs to build a mesh's stiffness tables.
@@ -86,24 +168,28 @@ impl MeshStiffness {
     /// Tabulates the healthy pair, and the cracked one if `crack` is set.
     pub fn new(
         teeth: MeshTeeth<'_>,
-        crack: Option<(CrackedMember, Crack, &'static str)>,
+        crack: Option<MeshCrack>,
     ) -> Result<MeshStiffness, CrackError> {
         let hertz = teeth.material.hertz_stiffness();
         let healthy = PairTable::build(teeth.mesh, teeth.driver, teeth.driven, hertz);
         let cracked = match crack {
             None => None,
-            Some((member, c, name)) => {
-                let table = match member {
+            Some(c) => {
+                let table = match c.member {
                     CrackedMember::Driver(_) => {
-                        let t = teeth.driver.clone().with_crack(c, name)?;
+                        let t = teeth.driver.clone().with_crack(c.crack, c.gear)?;
                         PairTable::build(teeth.mesh, &t, teeth.driven, hertz)
                     }
                     CrackedMember::Driven(_) => {
-                        let t = teeth.driven.clone().with_crack(c, name)?;
+                        let t = teeth.driven.clone().with_crack(c.crack, c.gear)?;
                         PairTable::build(teeth.mesh, teeth.driver, &t, hertz)
                     }
                 };
-                Some((member, table))
+                Some(CrackedTable {
+                    member: c.member,
+                    flanks: c.flanks,
+                    table,
+                })
             }
         };
         Ok(MeshStiffness {
@@ -111,6 +197,7 @@ impl MeshStiffness {
             cracked,
             driver_teeth: teeth.mesh.driver.teeth,
             driven_teeth: teeth.mesh.driven.teeth,
+            coast_constant: teeth.mesh.coast_constant(),
         })
     }
 
@@ -123,7 +210,7 @@ impl MeshStiffness {
         &self.healthy
     }
 
-    /// Mesh stiffness at mesh position `position` [mesh cycles] [N/m].
+    /// Drive-flank mesh stiffness at mesh position `position` [mesh cycles] [N/m].
     ///
     /// The pair that entered contact at cycle n (the n-th whole cycle) holds
     /// driver tooth n mod z_driver and driven tooth n mod z_driven. The mesh
@@ -132,48 +219,111 @@ impl MeshStiffness {
     /// meets each planet at that planet's sun-mesh cycle k, planet tooth k
     /// enters its sun and ring meshes at cycle k of each.
     pub fn at(&self, position: f64) -> f64 {
+        self.stiffness(Flank::Drive, position)
+    }
+
+    /// Coast-flank mesh stiffness [N/m] when the drive-flank mesh position
+    /// (rigid kinematics, drive flanks touching) is `drive_position` [mesh
+    /// cycles]: the sum over the coast pairs in contact once the gap between
+    /// the coast flanks is closed, see [`MeshStiffness::pairs`].
+    ///
+    /// Backlash: the pairing is that of the tight (zero-backlash) mesh, as
+    /// the tables' geometry is. Closing a normal backlash b moves the coast
+    /// contacts by 0 to b/p_b cycles, depending on which gear turns: about
+    /// 1 % of a cycle for b = 0.1 mm, the order of the shift of the contact
+    /// by the mesh deflection that the drive flank neglects too (both flanks
+    /// are read at the rigid-kinematics position).
+    ///
+    /// For a healthy mesh this is the drive stiffness mirrored along the
+    /// path: coast_at(p) = at(C − p) with C = [`Mesh::coast_constant`].
+    pub fn coast_at(&self, drive_position: f64) -> f64 {
+        self.stiffness(Flank::Coast, drive_position)
+    }
+
+    /// The pairs in contact on `flank` at drive position `drive_position`
+    /// [mesh cycles], in order of progress.
+    ///
+    /// Drive: driver tooth k (and driven tooth k) is at progress p − k, the
+    /// numbering of [`MeshStiffness::at`]. Coast: the same driver tooth k is
+    /// at progress C − (p − k), its drive progress mirrored
+    /// ([`Mesh::coast_constant`]), and meets driven tooth k + 1: driven
+    /// tooth k stands in the tooth space ahead of driver tooth k (on its
+    /// drive flank), driven tooth k + 1 in the space behind it, facing its
+    /// coast flank.
+    pub fn pairs(&self, flank: Flank, drive_position: f64) -> impl Iterator<Item = ToothPair> {
+        let (z1, z2) = (i64::from(self.driver_teeth), i64::from(self.driven_teeth));
+        let eps = self.contact_ratio();
+        let position = self.flank_position(flank, drive_position);
         let n = position.floor();
-        self.sum_over_pairs(position - n, |j| self.table_for(n as i64 - j))
+        let frac = position - n;
+        let n = n as i64;
+        // Pair j of the flank is at progress frac + j and holds driver tooth
+        // k: drive p − k = frac + j, coast C − p + k = frac + j.
+        let (sense, driven_offset) = match flank {
+            Flank::Drive => (1, 0),
+            Flank::Coast => (-1, 1),
+        };
+        (0..)
+            .map(move |j| {
+                let k = sense * (n - j);
+                ToothPair {
+                    driver_tooth: k.rem_euclid(z1) as u32,
+                    driven_tooth: (k + driven_offset).rem_euclid(z2) as u32,
+                    progress: frac + j as f64,
+                }
+            })
+            .take_while(move |pair| pair.progress <= eps)
     }
 
-    /// Σ over the pairs in contact at fraction `frac` of a cycle: pair j
-    /// entered j cycles ago and is at progress frac + j; `table(j)` gives its table.
-    fn sum_over_pairs<'a>(&'a self, frac: f64, table: impl Fn(i64) -> &'a PairTable) -> f64 {
-        let mut k = 0.0;
-        let mut j = 0;
-        while frac + j as f64 <= self.healthy.contact_ratio {
-            k += table(j).at(frac + j as f64);
-            j += 1;
+    /// Drive positions within a cycle, in [0, 1), where a pair of `flank`
+    /// enters or leaves contact [mesh cycles]: where the stiffness jumps.
+    ///
+    /// Drive: 0 and ε − ⌊ε⌋. Coast: C and C − ε, modulo 1.
+    pub fn event_fractions(&self, flank: Flank) -> [f64; 2] {
+        [0.0, self.contact_ratio()].map(|x| self.flank_position(flank, x).rem_euclid(1.0))
+    }
+
+    /// The flank's own mesh position for a drive position: p on the drive
+    /// flank, C − p on the coast flank (an involution: it also maps back).
+    fn flank_position(&self, flank: Flank, position: f64) -> f64 {
+        match flank {
+            Flank::Drive => position,
+            Flank::Coast => self.coast_constant - position,
         }
-        k
     }
 
-    /// Whether the pair that entered at `cycle` holds the cracked tooth.
-    pub fn is_cracked_pair(&self, cycle: i64) -> bool {
-        match self.cracked {
-            Some((CrackedMember::Driver(tooth), _)) => {
-                cycle.rem_euclid(i64::from(self.driver_teeth)) == i64::from(tooth)
-            }
-            Some((CrackedMember::Driven(tooth), _)) => {
-                cycle.rem_euclid(i64::from(self.driven_teeth)) == i64::from(tooth)
-            }
-            None => false,
-        }
+    fn stiffness(&self, flank: Flank, drive_position: f64) -> f64 {
+        self.pairs(flank, drive_position)
+            .map(|pair| self.table_for(flank, &pair).at(pair.progress))
+            .sum()
     }
 
-    fn table_for(&self, cycle: i64) -> &PairTable {
+    fn table_for(&self, flank: Flank, pair: &ToothPair) -> &PairTable {
         match &self.cracked {
-            Some((_, table)) if self.is_cracked_pair(cycle) => table,
+            Some(c) if c.flanks.include(flank) && holds(c.member, pair) => &c.table,
             _ => &self.healthy,
         }
     }
 
-    /// Mean mesh stiffness over one healthy mesh cycle [N/m].
+    /// Mean mesh stiffness over one healthy mesh cycle [N/m], the same on
+    /// both flanks.
     pub fn mean(&self) -> f64 {
         const N: usize = 512;
         let sum: f64 = (0..N)
-            .map(|i| self.sum_over_pairs((i as f64 + 0.5) / N as f64, |_| &self.healthy))
+            .map(|i| {
+                self.pairs(Flank::Drive, (i as f64 + 0.5) / N as f64)
+                    .map(|pair| self.healthy.at(pair.progress))
+                    .sum::<f64>()
+            })
             .sum();
         sum / N as f64
+    }
+}
+
+/// Whether `pair` holds the cracked tooth `member`.
+fn holds(member: CrackedMember, pair: &ToothPair) -> bool {
+    match member {
+        CrackedMember::Driver(tooth) => pair.driver_tooth == tooth,
+        CrackedMember::Driven(tooth) => pair.driven_tooth == tooth,
     }
 }

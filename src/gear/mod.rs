@@ -9,7 +9,10 @@ mod tooth;
 pub use geometry::{
     inverse_involute, involute, BasicRack, Gear, GeometryError, Mesh, MeshKind, PlanetaryGeometry,
 };
-pub use mesh_stiffness::{pair_stiffness, CrackedMember, MeshStiffness, MeshTeeth, PairTable};
+pub use mesh_stiffness::{
+    pair_stiffness, CrackedFlanks, CrackedMember, Flank, MeshCrack, MeshStiffness, MeshTeeth,
+    PairTable, ToothPair,
+};
 pub use quadrature::GaussLegendre;
 pub use set::{GearSetError, GearSetStiffness};
 pub use tooth::{

@@ -3,7 +3,7 @@
 //! its gear, and one [`MeshStiffness`] per mesh type.
 
 use super::geometry::{GeometryError, PlanetaryGeometry};
-use super::mesh_stiffness::{CrackedMember, MeshStiffness, MeshTeeth};
+use super::mesh_stiffness::{CrackedFlanks, CrackedMember, MeshCrack, MeshStiffness, MeshTeeth};
 use super::tooth::{Crack, CrackError, Material, Tooth};
 use crate::params::{CrackedGear, Params};
 
@@ -69,16 +69,53 @@ impl GearSetStiffness {
             material,
         };
         let tooth = p.crack_tooth;
+        // Sun and ring teeth are loaded on their drive flank only: the crack
+        // grew there and closes under coast load. A planet tooth is loaded on
+        // both flanks (sun on one, ring on the other): see [`CrackedFlanks`].
+        let cracked = |member, flanks, gear| MeshCrack {
+            member,
+            crack,
+            flanks,
+            gear,
+        };
         let (sun_crack, ring_crack) = match p.crack_gear {
-            CrackedGear::Sun => (Some((CrackedMember::Driver(tooth), crack, "sun")), None),
-            CrackedGear::Ring => (None, Some((CrackedMember::Driven(tooth), crack, "ring"))),
+            CrackedGear::Sun => (
+                Some(cracked(
+                    CrackedMember::Driver(tooth),
+                    CrackedFlanks::Drive,
+                    "sun",
+                )),
+                None,
+            ),
+            CrackedGear::Ring => (
+                None,
+                Some(cracked(
+                    CrackedMember::Driven(tooth),
+                    CrackedFlanks::Drive,
+                    "ring",
+                )),
+            ),
             CrackedGear::None | CrackedGear::Planet => (None, None),
         };
         let cracked_planet = match p.crack_gear {
             CrackedGear::Planet => Some((
                 p.crack_planet - 1,
-                MeshStiffness::new(sp, Some((CrackedMember::Driven(tooth), crack, "planet")))?,
-                MeshStiffness::new(rp, Some((CrackedMember::Driver(tooth), crack, "planet")))?,
+                MeshStiffness::new(
+                    sp,
+                    Some(cracked(
+                        CrackedMember::Driven(tooth),
+                        CrackedFlanks::Both,
+                        "planet",
+                    )),
+                )?,
+                MeshStiffness::new(
+                    rp,
+                    Some(cracked(
+                        CrackedMember::Driver(tooth),
+                        CrackedFlanks::Both,
+                        "planet",
+                    )),
+                )?,
             )),
             _ => None,
         };
