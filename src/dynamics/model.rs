@@ -24,7 +24,7 @@ use std::f64::consts::PI;
 use nalgebra::DVector;
 
 use super::bearings::{support_laws, SupportLaw, SupportState};
-use crate::gear::GearSetStiffness;
+use crate::gear::{Flank, GearSetStiffness};
 use crate::params::{MeshModel, Params};
 use crate::system::{
     mesh_force, operating_points, planet_offset, Central, PlanetarySystem, SystemError,
@@ -63,8 +63,12 @@ pub enum Stiffness {
 pub struct Probe {
     /// Per planet: sun–planet and ring–planet mesh force along the line of action [N].
     pub mesh_force: Vec<[f64; 2]>,
-    /// Per planet: sun–planet and ring–planet mesh stiffness [N/m].
+    /// Per planet: sun–planet and ring–planet mesh stiffness of the flank(s)
+    /// in contact [N/m] (0 when separated).
     pub mesh_stiffness: Vec<[f64; 2]>,
+    /// Per planet: contact state of the sun–planet and ring–planet mesh:
+    /// 1 drive flank, −1 coast flank, 0 separated, 2 both (zero backlash).
+    pub mesh_contact: Vec<[f64; 2]>,
     /// Per planet: bearing force on the pin (ζ, η) [N].
     pub planet_bearing_force: Vec<[f64; 2]>,
     /// Carrier, ring, sun support force in the housing frame (x, y) [N].
@@ -85,8 +89,11 @@ pub struct DynamicModel {
     pub system: PlanetarySystem,
     gears: GearSetStiffness,
     inv_mass: Vec<f64>,
-    /// Per planet: (sin, cos) of 2π times the sun- and ring-mesh phase offsets.
-    phase_trig: Vec<[(f64, f64); 2]>,
+    /// Per planet and mesh (sun, ring): (sin, cos) of 2π times the mesh's
+    /// phase offset, and of 2π (C − offset) with C the coast constant.
+    phase_trig: Vec<[[(f64, f64); 2]; 2]>,
+    /// Backlash of the sun–planet and ring–planet meshes [m].
+    backlash: [f64; 2],
     /// Mesh damping coefficients, sun–planet and ring–planet [N·s/m].
     mesh_damping: [f64; 2],
     /// Force law of the planet bearings (pin in the planet, carrier frame).
@@ -133,7 +140,12 @@ impl DynamicModel {
             .enumerate()
             .map(|(n, _)| {
                 let trig = |x: f64| (2.0 * PI * x).sin_cos();
-                [trig(system.phasing.sun[n]), trig(system.phasing.ring[n])]
+                let coast = [
+                    g.sun_planet.coast_constant(),
+                    g.ring_planet.coast_constant(),
+                ];
+                let offsets = [system.phasing.sun[n], system.phasing.ring[n]];
+                [0, 1].map(|m| [trig(offsets[m]), trig(coast[m] - offsets[m])])
             })
             .collect();
         let rigid = rigid_mode(&system, &m)?;
@@ -157,6 +169,7 @@ impl DynamicModel {
             torsional_damping: damping.torsional,
             weight,
             transmission_error: p.mesh_transmission_error,
+            backlash: [p.mesh_sun_planet_backlash, p.mesh_ring_planet_backlash],
             time_varying_mesh: p.mesh_model == MeshModel::PotentialEnergy,
             rigid,
             teeth,
@@ -198,8 +211,17 @@ impl DynamicModel {
         let (c, s) = (Central::Carrier.offset(), Central::Sun.offset());
         q[c..c + 2].copy_from_slice(&d_carrier);
         q[s..s + 2].copy_from_slice(&d_sun);
+        // The loaded flank in contact (the coast flank across the backlash for
+        // a negative torque), both gaps centred without torque.
         let force = mesh_force(&p, &sys.geometry);
-        let target = [force / sys.mesh_stiffness[0], force / sys.mesh_stiffness[1]];
+        let target = [0, 1].map(|m| {
+            let d = force / sys.mesh_stiffness[m];
+            match force.partial_cmp(&0.0) {
+                Some(std::cmp::Ordering::Greater) => d,
+                Some(std::cmp::Ordering::Less) => d - self.backlash[m],
+                _ => -0.5 * self.backlash[m],
+            }
+        });
         let mut sun_u = 0.0;
         for (n, planet) in sys.planets.iter().enumerate() {
             let i = planet_offset(n);
@@ -240,8 +262,9 @@ impl DynamicModel {
         input_speed * self.teeth[2] / (self.teeth[0] + self.teeth[2])
     }
 
-    /// The mesh positions (cycles) where a pair enters or leaves contact:
-    /// the integrator steps onto them.
+    /// The mesh positions (cycles) where a pair enters or leaves contact on
+    /// either flank (the stiffness of that flank jumps there): the integrator
+    /// steps onto them.
     pub fn event_fractions(&self) -> Vec<f64> {
         let mut out = Vec::new();
         if !self.time_varying_mesh {
@@ -253,9 +276,10 @@ impl DynamicModel {
                 (self.system.phasing.sun[n], sp),
                 (self.system.phasing.ring[n], rp),
             ] {
-                let eps = mesh.contact_ratio();
-                for f in [0.0, eps - eps.floor()] {
-                    out.push((f - offset).rem_euclid(1.0));
+                for flank in [Flank::Drive, Flank::Coast] {
+                    for f in mesh.event_fractions(flank) {
+                        out.push((f - offset).rem_euclid(1.0));
+                    }
                 }
             }
         }
@@ -296,6 +320,12 @@ impl DynamicModel {
         }
     }
 
+    /// Meshes that only push (physics.md §6): with d the drive-line
+    /// deflection less the drive flank's transmission error, the drive flank
+    /// pushes with k_d(t) d + c ḋ while d > 0; with d_c the coast-line
+    /// deflection (drive sense), the coast flank pushes back with
+    /// k_c(t)(−d_c − b − e_c) − c ḋ_c while that is positive; nothing in the
+    /// backlash b between them. Damping acts only in contact and never pulls.
     fn add_meshes(
         &self,
         kin: &Kinematics,
@@ -310,30 +340,58 @@ impl DynamicModel {
         for (n, planet) in self.system.planets.iter().enumerate() {
             let (sp, rp) = self.gears.meshes_of_planet(n as u32);
             let ph = &self.system.phasing;
-            let mut record = [[0.0; 2]; 2];
-            for (m, (spring, mesh, offset)) in [
-                (&planet.sun_mesh, sp, ph.sun[n]),
-                (&planet.ring_mesh, rp, ph.ring[n]),
+            for (m, (drive, coast, mesh, offset)) in [
+                (&planet.sun_mesh, &planet.sun_mesh_coast, sp, ph.sun[n]),
+                (&planet.ring_mesh, &planet.ring_mesh_coast, rp, ph.ring[n]),
             ]
             .into_iter()
             .enumerate()
             {
-                let k = match mode {
-                    Stiffness::Instantaneous if self.time_varying_mesh => mesh.at(phi + offset),
-                    _ => self.system.mesh_stiffness[m],
+                let position = phi + offset;
+                let mean = self.system.mesh_stiffness[m];
+                let (k_drive, k_coast) = match mode {
+                    Stiffness::Instantaneous if self.time_varying_mesh => {
+                        (mesh.at(position), mesh.coast_at(position))
+                    }
+                    _ => (mean, mean),
                 };
-                let (so, co) = self.phase_trig[n][m];
-                let e = match mode {
-                    Stiffness::Instantaneous => self.transmission_error * (s0 * co + c0 * so),
-                    Stiffness::Mean => 0.0,
+                // e = A sin 2π(position) on the drive flank, A sin 2π(C − position)
+                // on the coast flank (its own position along the path).
+                let [(so, co), (sc, cc)] = self.phase_trig[n][m];
+                let (e_drive, e_coast) = match mode {
+                    Stiffness::Instantaneous => (
+                        self.transmission_error * (s0 * co + c0 * so),
+                        self.transmission_error * (sc * c0 - cc * s0),
+                    ),
+                    Stiffness::Mean => (0.0, 0.0),
                 };
-                let force = k * (spring.of(q) - e) + self.mesh_damping[m] * spring.of(v);
-                spring.add_to(f, -force);
-                record[m] = [force, k];
-            }
-            if let Some(pr) = probe.as_deref_mut() {
-                pr.mesh_force[n] = [record[0][0], record[1][0]];
-                pr.mesh_stiffness[n] = [record[0][1], record[1][1]];
+                let c = self.mesh_damping[m];
+                let drive_compression = drive.of(q) - e_drive;
+                let coast_compression = -coast.of(q) - self.backlash[m] - e_coast;
+                let push_drive = if drive_compression > 0.0 {
+                    (k_drive * drive_compression + c * drive.of(v)).max(0.0)
+                } else {
+                    0.0
+                };
+                let push_coast = if coast_compression > 0.0 {
+                    (k_coast * coast_compression - c * coast.of(v)).max(0.0)
+                } else {
+                    0.0
+                };
+                drive.add_to(f, -push_drive);
+                coast.add_to(f, push_coast);
+                if let Some(pr) = probe.as_deref_mut() {
+                    let (on_drive, on_coast) = (drive_compression > 0.0, coast_compression > 0.0);
+                    pr.mesh_force[n][m] = push_drive - push_coast;
+                    pr.mesh_stiffness[n][m] = f64::from(u8::from(on_drive)) * k_drive
+                        + f64::from(u8::from(on_coast)) * k_coast;
+                    pr.mesh_contact[n][m] = match (on_drive, on_coast) {
+                        (true, true) => 2.0,
+                        (true, false) => 1.0,
+                        (false, true) => -1.0,
+                        (false, false) => 0.0,
+                    };
+                }
             }
         }
     }
@@ -529,6 +587,7 @@ impl DynamicModel {
         Probe {
             mesh_force: vec![[0.0; 2]; n],
             mesh_stiffness: vec![[0.0; 2]; n],
+            mesh_contact: vec![[0.0; 2]; n],
             planet_bearing_force: vec![[0.0; 2]; n],
             planet_bearing_balls: vec![(0, 0.0); n],
             ..Probe::default()

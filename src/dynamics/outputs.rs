@@ -92,12 +92,17 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
             out.push(spec(
                 format!("mesh.{mesh}[{n}].force"),
                 "N",
-                format!("dynamic {mesh} mesh force of planet {n} along the line of action"),
+                format!("{mesh} mesh force of planet {n} along the drive line of action (negative: the coast flank pushes)"),
             ));
             out.push(spec(
                 format!("mesh.{mesh}[{n}].stiffness"),
                 "N/m",
-                format!("current {mesh} mesh stiffness of planet {n}"),
+                format!("current {mesh} mesh stiffness of planet {n}, of the flank(s) in contact (0 when separated)"),
+            ));
+            out.push(spec(
+                format!("mesh.{mesh}[{n}].contact"),
+                "1",
+                format!("{mesh} mesh contact of planet {n}: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks"),
             ));
         }
     }
@@ -231,7 +236,11 @@ pub fn evaluate_outputs(x: &OutputInputs<'_>, out: &mut Vec<f64>) {
     }
     for n in 0..sys.planets.len() {
         for m in 0..2 {
-            out.extend([x.probe.mesh_force[n][m], x.probe.mesh_stiffness[n][m]]);
+            out.extend([
+                x.probe.mesh_force[n][m],
+                x.probe.mesh_stiffness[n][m],
+                x.probe.mesh_contact[n][m],
+            ]);
         }
     }
     for f in &x.probe.planet_bearing_force {

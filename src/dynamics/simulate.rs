@@ -187,9 +187,12 @@ impl Simulation {
         Ok(Simulation {
             events: model.event_fractions(),
             sensor: (p.sensor_angle, p.sensor_window),
-            // A thousand times the static deflection, and never below 0.1 mm,
-            // far beyond the backlash where the linear mesh model holds.
-            divergence_limit: (1e3 * scale).max(1e-4),
+            // A thousand times the static deflection, and never below 1 mm or
+            // twenty backlashes: far beyond what rattling in the backlash and
+            // the clearances can reach.
+            divergence_limit: (1e3 * scale)
+                .max(1e-3)
+                .max(20.0 * p.mesh_sun_planet_backlash.max(p.mesh_ring_planet_backlash)),
             compliance_per_torque: compliance_per_torque(&model),
             probe: model.probe(),
             acc: vec![0.0; n],
@@ -404,7 +407,7 @@ impl Simulation {
             return Err(IntegrationError::Diverged {
                 time: self.solver.t,
                 what: format!(
-                    "a displacement reached {worst:e} m, beyond the limit {limit:e} m (1000 times the initial static deflection and 10 times that of the current torque, at least 0.1 mm): an unstable parameter set or an undamped resonance"
+                    "a displacement reached {worst:e} m, beyond the limit {limit:e} m (1000 times the initial static deflection and 10 times that of the current torque, at least 1 mm and 20 backlashes): an unstable parameter set or an undamped resonance"
                 ),
             }
             .into());
