@@ -6,11 +6,13 @@
 //! `ring.bearing_stiffness = 1e9`) for comparison.
 //!
 //! Runs 0.2 s of settling and 1.0 s recorded at 20 kHz (what `gearbox paper`
-//! does per case, shorter), three times, and prints the best and median.
+//! does per case, shorter), three times, and prints the best and median;
+//! then the cost of one evaluation of the equations of motion (the
+//! right-hand side, at the start state, median of five batches).
 
 use std::time::Instant;
 
-use planetary_gearbox::dynamics::{record, RunSpec};
+use planetary_gearbox::dynamics::{record, Inputs, Kinematics, RunSpec, Simulation, Stiffness};
 use planetary_gearbox::params::Params;
 
 fn main() {
@@ -39,4 +41,36 @@ fn main() {
         "rust: sim_s_per_wall_s={:.3} (median {:.3}) steps={} rejected={} rhs={} tolerance={}",
         rates[2], rates[1], stats[0], stats[1], stats[2], p.simulation_tolerance
     );
+    println!("rust: rhs_evaluation_us={:.3}", evaluation_cost(&p) * 1e6);
+}
+
+/// Seconds per evaluation of the accelerations at the start state.
+fn evaluation_cost(p: &Params) -> f64 {
+    let sim = Simulation::new(p).expect("the paper case starts");
+    let n = sim.model.dofs();
+    let (q, v) = sim.solver.y.split_at(n);
+    let mut acc = vec![0.0; n];
+    let rate = sim.model.relative_rate(p.operating_input_speed);
+    let mut costs: Vec<f64> = (0..5)
+        .map(|_| {
+            let calls = 200_000;
+            let start = Instant::now();
+            for i in 0..calls {
+                let inputs = Inputs {
+                    kinematics: Kinematics {
+                        angle: 1e-6 * f64::from(i),
+                        rate,
+                        acceleration: 0.0,
+                    },
+                    input_torque: p.operating_input_torque,
+                    stiffness: Stiffness::Instantaneous,
+                };
+                sim.model.accelerations(&inputs, q, v, &mut acc, None);
+                std::hint::black_box(&acc);
+            }
+            start.elapsed().as_secs_f64() / f64::from(calls)
+        })
+        .collect();
+    costs.sort_by(f64::total_cmp);
+    costs[2]
 }

@@ -10,9 +10,16 @@ use planetary_gearbox::dynamics::{record, RunSpec, Simulation, Stiffness};
 use planetary_gearbox::params::{parse_config, CrackedGear, Params};
 use planetary_gearbox::system::{planet_offset, Central};
 
-/// Constant stiffness, no damping, no excitation; the carrier held by a
-/// torsional spring so the set has no rigid-body mode.
-const CONSERVATIVE: &str = "mesh.model = \"constant\"\nbearing.model = \"constant\"\nmesh.damping_ratio = 0\nbearing.damping_ratio = 0\nmesh.transmission_error = 0\ncarrier.torsional_stiffness = 1e6\nsimulation.tolerance = 1e-9\n";
+/// Constant stiffness, no damping, no excitation (no weight either: turning
+/// with the housing, it would be a time-varying force in the carrier frame); the carrier held by a
+/// torsional spring so the set has no rigid-body mode. The meshes only push:
+/// the runs keep a static torque large against their vibration (`PRELOAD`),
+/// so the drive flanks never leave contact and the system is linear.
+const CONSERVATIVE: &str = "mesh.model = \"constant\"\nbearing.model = \"constant\"\nmesh.damping_ratio = 0\nbearing.damping_ratio = 0\nmesh.transmission_error = 0\ncarrier.torsional_stiffness = 1e6\nsimulation.tolerance = 1e-9\noperating.gravity = 0\n";
+
+/// Static input torque of the linear checks [N·m]: 6 µm of mesh deflection,
+/// against at most a third of that of vibration.
+const PRELOAD: f64 = 300.0;
 
 /// Kinetic plus strain energy about the equilibrium `q_eq`.
 fn energy(sim: &Simulation, k: &DMatrix<f64>, q_eq: &DVector<f64>) -> f64 {
@@ -28,27 +35,32 @@ fn energy(sim: &Simulation, k: &DMatrix<f64>, q_eq: &DVector<f64>) -> f64 {
 fn undamped_constant_stiffness_system_conserves_energy() {
     // At speed: gyroscopic forces do no work, the centripetal term is a
     // (negative) stiffness: E = ½ vᵀMv + ½ qᵀ(K − Ω²K_Ω)q is conserved.
-    let p = parse_config(CONSERVATIVE).unwrap();
+    let p = parse_config(&format!(
+        "{CONSERVATIVE}operating.input_torque = {PRELOAD}\n"
+    ))
+    .unwrap();
     let mut sim = Simulation::new(&p).unwrap();
     let sys = &sim.model.system;
     let omega = sys.carrier_speed;
     let k = sys.stiffness_matrix()
         - DMatrix::from_diagonal(&(sys.centripetal_diagonal() * omega * omega));
-    // Release the torque almost at once, then let the set ring freely about
-    // the torque-free equilibrium (the planets' centrifugal force stays).
+    // Drop the torque to two thirds almost at once, then let the set ring
+    // freely about that torque's equilibrium (the planets' centrifugal force
+    // stays), the drive flanks in contact.
+    const HELD: f64 = PRELOAD * 2.0 / 3.0;
     let speed = p.operating_input_speed;
     let rate = sim.model.relative_rate(speed);
     let q_eq = DVector::from_vec(
         sim.model
-            .static_equilibrium(rate, 0.0, Stiffness::Mean)
+            .static_equilibrium(rate, HELD, Stiffness::Mean)
             .unwrap(),
     );
-    sim.advance(1e-6, speed, 0.0, &[], None, |_| {}).unwrap();
+    sim.advance(1e-6, speed, HELD, &[], None, |_| {}).unwrap();
     let e0 = energy(&sim, &k, &q_eq);
     assert!(e0 > 0.0);
     let mut worst: f64 = 0.0;
     for i in 1..=20 {
-        sim.advance(1e-6 + 2.5e-3 * i as f64, speed, 0.0, &[], None, |_| {})
+        sim.advance(1e-6 + 2.5e-3 * i as f64, speed, HELD, &[], None, |_| {})
             .unwrap();
         worst = worst.max((energy(&sim, &k, &q_eq) / e0 - 1.0).abs());
     }
@@ -57,13 +69,16 @@ fn undamped_constant_stiffness_system_conserves_energy() {
 
 #[test]
 fn harmonic_torque_response_matches_the_modal_solution() {
-    // At rest (no gyroscopic terms), undamped, sinusoidal sun torque from a
-    // zero state: q(t) = Σ_j φ_j f_j/(ω_j² − Ω²) (sin Ωt − Ω/ω_j sin ω_j t).
-    let cfg = format!("{CONSERVATIVE}operating.input_speed = 0\noperating.input_torque = 0\n");
+    // At rest (no gyroscopic terms), undamped, sinusoidal sun torque about
+    // the static preload from its equilibrium q0:
+    // q(t) − q0 = Σ_j φ_j f_j/(ω_j² − Ω²) (sin Ωt − Ω/ω_j sin ω_j t).
+    let cfg =
+        format!("{CONSERVATIVE}operating.input_speed = 0\noperating.input_torque = {PRELOAD}\n");
     let p = parse_config(&cfg).unwrap();
     let mut sim = Simulation::new(&p).unwrap();
     let sys = sim.model.system.clone();
     let n = sys.dofs();
+    let q0 = sim.solver.y[..n].to_vec();
     let m = sys.mass_diagonal();
     let k = sys.stiffness_matrix();
     let inv_sqrt = m.map(|x| 1.0 / x.sqrt());
@@ -77,8 +92,15 @@ fn harmonic_torque_response_matches_the_modal_solution() {
     let segments = 400.0 * f_drive * 0.01;
     for i in 1..=segments as usize {
         let t = 0.01 * i as f64 / segments;
-        sim.advance(t, 0.0, force(t) * sys.radius[2], &[], None, |_| {})
-            .unwrap();
+        sim.advance(
+            t,
+            0.0,
+            PRELOAD + force(t) * sys.radius[2],
+            &[],
+            None,
+            |_| {},
+        )
+        .unwrap();
     }
     let t = 0.01;
     let mut exact = DVector::<f64>::zeros(n);
@@ -89,7 +111,11 @@ fn harmonic_torque_response_matches_the_modal_solution() {
         let eta = fj / (wj * wj - w * w) * ((w * t).sin() - w / wj * (wj * t).sin());
         exact += phi * eta;
     }
-    let got = &sim.solver.y[..n];
+    let got: Vec<f64> = sim.solver.y[..n]
+        .iter()
+        .zip(&q0)
+        .map(|(a, b)| a - b)
+        .collect();
     let scale = exact.amax();
     for i in [us, planet_offset(0) + 2, Central::Ring.offset() + 1] {
         assert!(

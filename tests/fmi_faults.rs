@@ -153,19 +153,25 @@ fn assert_ends_safely(what: &str, end: &End) {
 // Numerical faults
 // ---------------------------------------------------------------------------
 
-/// Zero mesh and bearing damping, the torque oscillating at natural frequency
-/// k (several modes, two amplitudes), 20 steps per period.
+/// Zero mesh and bearing damping and tight meshes: with backlash, contact
+/// loss detunes a resonance and bounds it (the meshes only push); without
+/// it an undamped resonance grows without bound, and must end in Discard.
+const UNDAMPED_TIGHT: [(&str, f64); 4] = [
+    ("mesh.damping_ratio", 0.0),
+    ("bearing.damping_ratio", 0.0),
+    ("mesh.sun_planet_backlash", 0.0),
+    ("mesh.ring_planet_backlash", 0.0),
+];
+
+/// Undamped tight meshes (`UNDAMPED_TIGHT`), the torque oscillating at
+/// natural frequency k (several modes, two amplitudes), 20 steps per period.
 #[test]
 fn undamped_resonance_ends_in_discard_or_stays_finite() {
     let mut discards = 0;
     for k in [2, 4, 6, 7] {
         for amp in [30.0, 3000.0] {
             let f = Fmu::new("resonance");
-            let st = init_with(
-                &f,
-                &[("mesh.damping_ratio", 0.0), ("bearing.damping_ratio", 0.0)],
-                &[],
-            );
+            let st = init_with(&f, &UNDAMPED_TIGHT, &[]);
             assert_eq!(st, OK, "{}", f.env.dump());
             let (st, freq) = f.get_real(vr(&format!("modal.frequency[{k}]")));
             assert_eq!(st, OK);
@@ -367,14 +373,7 @@ fn fast_speed_ramp_through_the_resonances() {
 #[test]
 fn after_discard_the_state_machine_and_recovery() {
     let f = Fmu::new("discard");
-    assert_eq!(
-        init_with(
-            &f,
-            &[("mesh.damping_ratio", 0.0), ("bearing.damping_ratio", 0.0)],
-            &[]
-        ),
-        OK
-    );
+    assert_eq!(init_with(&f, &UNDAMPED_TIGHT, &[]), OK);
     let freq = f.get_real(vr("modal.frequency[6]")).1;
     let (_, saved) = f.get_state();
     let speed = f.get_real(vr("input_speed")).1;

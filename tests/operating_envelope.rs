@@ -300,3 +300,23 @@ fn ten_thousand_rpm_in_communication_steps_of_a_tenth_of_a_millisecond() {
             .unwrap_or_else(|e| panic!("step to {t} s: {e}"));
     }
 }
+
+#[test]
+fn without_torque_the_meshes_rattle_and_at_the_paper_load_they_never_separate() {
+    let names = ["mesh.sun_planet[1].contact", "mesh.ring_planet[1].contact"];
+    let separated = |torque: f64| {
+        let p = at(1000.0, torque);
+        let mut sim = Simulation::new(&p).unwrap();
+        sample(&mut sim, &p, 0.1, 1000.0 * RPM, torque, 1e3, &names);
+        let out = sample(&mut sim, &p, 0.4, 1000.0 * RPM, torque, 20e3, &names);
+        let all: Vec<f64> = out.into_iter().flatten().collect();
+        all.iter().filter(|&&c| c == 0.0).count() as f64 / all.len() as f64
+    };
+    let idle = separated(0.0);
+    println!("fraction of time a mesh of planet 1 is separated: {idle:.3} at 0 N.m");
+    assert!(
+        idle > 0.0 && idle < 1.0,
+        "separated fraction at zero torque {idle}"
+    );
+    assert_eq!(separated(30.0), 0.0, "a mesh separated at 30 N.m");
+}

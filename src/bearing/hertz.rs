@@ -205,6 +205,10 @@ impl BallLaw {
     /// [`Self::inner_deflection`] decides.
     fn deflection_roots(&self, approach: f64) -> (f64, f64) {
         let (ki, ko, fc) = (self.inner, self.outer, self.centrifugal);
+        if !(fc >= 0.0) {
+            // A negative or NaN centrifugal force has no physical root.
+            return (f64::NAN, f64::NAN);
+        }
         let s0 = self.split * approach;
         if fc == 0.0 {
             return (s0.sqrt(), (approach - s0).sqrt());

@@ -144,6 +144,8 @@ pub struct Simulation {
     acc: Vec<f64>,
     state: Vec<f64>,
     values: Vec<f64>,
+    /// What the start had to decide for itself (for the log).
+    notes: Vec<String>,
 }
 
 /// One sampled instant: the state and the output values in the order of
@@ -184,6 +186,7 @@ impl Simulation {
             1e-4
         };
         let solver = Dopri5::new(0.0, y, p.simulation_tolerance, atol, h_max);
+        let notes = start_notes(&model, &q0, rate, torque);
         Ok(Simulation {
             events: model.event_fractions(),
             sensor: (p.sensor_angle, p.sensor_window),
@@ -198,6 +201,7 @@ impl Simulation {
             acc: vec![0.0; n],
             state: vec![0.0; 2 * n],
             values: Vec::new(),
+            notes,
             segment: Segment {
                 t0: 0.0,
                 angle0: 0.0,
@@ -210,6 +214,11 @@ impl Simulation {
             model,
             solver,
         })
+    }
+
+    /// Notes on the start: e.g. that no unique equilibrium existed.
+    pub fn notes(&self) -> &[String] {
+        &self.notes
     }
 
     pub fn time(&self) -> f64 {
@@ -471,6 +480,33 @@ impl Simulation {
     }
 }
 
+/// Where every mesh lies inside its backlash at the start (no torque to
+/// close one), the equilibrium is not unique: the planets may sit anywhere in
+/// their gaps. The static solve started them with the gaps centred and kept
+/// them there; say so.
+fn start_notes(model: &DynamicModel, q0: &[f64], rate: f64, torque: f64) -> Vec<String> {
+    let n = model.dofs();
+    let mut probe = model.probe();
+    let mut acc = vec![0.0; n];
+    let inputs = Inputs {
+        kinematics: Kinematics {
+            angle: 0.0,
+            rate,
+            acceleration: 0.0,
+        },
+        input_torque: torque,
+        stiffness: Stiffness::Instantaneous,
+    };
+    model.accelerations(&inputs, q0, &vec![0.0; n], &mut acc, Some(&mut probe));
+    if probe.mesh_contact.iter().flatten().all(|&c| c == 0.0) {
+        vec![format!(
+            "no unique static equilibrium at input torque {torque} N.m: every mesh lies inside its backlash, so the run starts at rest with the planets' gaps centred"
+        )]
+    } else {
+        Vec::new()
+    }
+}
+
 /// A bound on the static displacement per N·m of input torque [m/(N·m)]:
 /// the mesh deflection of the torque shared by the planets on a tenth of the
 /// softer mean mesh stiffness (the supports are stiffer than that at any
@@ -494,6 +530,8 @@ pub struct Recording {
     pub angle: Vec<f64>,
     /// Accepted and rejected steps, right-hand-side evaluations.
     pub stats: [u64; 3],
+    /// The start's notes ([`Simulation::notes`]).
+    pub notes: Vec<String>,
 }
 
 impl Recording {
@@ -546,6 +584,7 @@ pub fn record(p: &Params, run: &RunSpec) -> Result<Recording, SimulationError> {
         series: vec![Vec::with_capacity(count); specs.len()],
         angle: Vec::with_capacity(count),
         stats: [0; 3],
+        notes: sim.notes().to_vec(),
     };
     sim.advance(
         run.settle + run.duration,

@@ -351,7 +351,7 @@ impl Instance {
         }
         let mut sim = Simulation::new(&p).map_err(|e| e.to_string())?;
         let gears = crate::gear::GearSetStiffness::new(&p).map_err(|e| e.to_string())?;
-        for w in &gears.warnings {
+        for w in gears.warnings.iter().chain(sim.notes()) {
             self.log(Status::Warning, w);
         }
         self.s.derived = Some(derive(&p, &gears)?);

@@ -413,8 +413,8 @@ define_params! {
         "Contact angle of the sun bearing";
     sun_bearing_conformity: f64 = 0.52, "sun.bearing.conformity", "1", [0.505, 0.6],
         "Groove conformity f = groove radius / ball diameter, both races, sun bearing";
-    sun_bearing_clearance: f64 = 0.0, "sun.bearing.clearance", "m", [-50e-6, 200e-6],
-        "Diametral (radial internal) clearance of the sun bearing; negative is a preload";
+    sun_bearing_clearance: f64 = -9e-6, "sun.bearing.clearance", "m", [-50e-6, 200e-6],
+        "Diametral (radial internal) clearance of the sun bearing; negative is a preload (default: preloaded, as a shaft bearing carrying little more than its shaft's weight is mounted)";
     planet_bearing_balls: u32 = 12, "planet.bearing.balls", "1", [3, 100],
         "Number of balls of each planet bearing";
     planet_bearing_ball_diameter: f64 = 5.556e-3, "planet.bearing.ball_diameter", "m", [0.5e-3, 0.2],
@@ -437,8 +437,8 @@ define_params! {
         "Contact angle of the carrier bearing";
     carrier_bearing_conformity: f64 = 0.52, "carrier.bearing.conformity", "1", [0.505, 0.6],
         "Groove conformity of the carrier bearing";
-    carrier_bearing_clearance: f64 = 0.0, "carrier.bearing.clearance", "m", [-50e-6, 200e-6],
-        "Diametral clearance of the carrier bearing; negative is a preload";
+    carrier_bearing_clearance: f64 = -9e-6, "carrier.bearing.clearance", "m", [-50e-6, 200e-6],
+        "Diametral clearance of the carrier bearing; negative is a preload (default: preloaded, as the sun bearing)";
     // Operating point -----------------------------------------------------------
     operating_input_speed: f64 = 1000.0 * 2.0 * PI / 60.0, "operating.input_speed", "rad/s", [-2000.0, 2000.0],
         "Sun (input) speed, either sign; the ring is fixed";

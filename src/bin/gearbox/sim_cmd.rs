@@ -89,6 +89,7 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
     )
     .map_err(err)?;
     let wall = start.elapsed().as_secs_f64();
+    super::warn_all(&rec.notes);
     if let Some(path) = a.csv {
         write_csv(path, &rec)?;
     }
