@@ -5,6 +5,7 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::{Matrix2, Vector2};
 
+use super::hertz::{BallLaw, TabulatedLaw};
 use super::{BallBearing, BallLoad, BearingError, HertzContact};
 
 /// Catalogue ratio `Q_max Nb cos(beta) / F_r` of a zero-clearance bearing with many balls
@@ -54,6 +55,65 @@ pub struct BallSetState {
     pub max_ball_load: f64,
 }
 
+/// A bearing's contact prepared once for the many evaluations of its ball set (by
+/// [`BallBearing::ball_set_contact`]): the Hertz constants with the ball law tabulated
+/// (no iteration per ball), and the trigonometry that is fixed for the bearing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BallSetContact {
+    law: TabulatedLaw,
+    trigonometry: Trigonometry,
+}
+
+/// The angles of a ball set that do not change with the cage angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Trigonometry {
+    /// `cos(beta)` [1] of the contact angle.
+    cos_beta: f64,
+    /// Sine and cosine [1] of the ball spacing `2 pi/Nb`.
+    spacing_sin: f64,
+    spacing_cos: f64,
+}
+
+impl Trigonometry {
+    fn of(bearing: &BallBearing) -> Self {
+        let (spacing_sin, spacing_cos) = (TAU / f64::from(bearing.balls)).sin_cos();
+        Self {
+            cos_beta: bearing.contact_angle.cos(),
+            spacing_sin,
+            spacing_cos,
+        }
+    }
+}
+
+/// What [`BallBearing::ball_set`] evaluates the balls with: plain Hertz constants (each
+/// ball by the bracketed iteration, the trigonometry per call) or a [`BallSetContact`].
+trait SetContact {
+    /// The ball law at the centrifugal force `centrifugal` [N].
+    fn ball_law(&self, centrifugal: f64) -> BallLaw<'_>;
+    /// The fixed angles of `bearing`'s ball set.
+    fn trigonometry(&self, bearing: &BallBearing) -> Trigonometry;
+}
+
+impl SetContact for HertzContact {
+    fn ball_law(&self, centrifugal: f64) -> BallLaw<'_> {
+        self.law(centrifugal)
+    }
+
+    fn trigonometry(&self, bearing: &BallBearing) -> Trigonometry {
+        Trigonometry::of(bearing)
+    }
+}
+
+impl SetContact for BallSetContact {
+    fn ball_law(&self, centrifugal: f64) -> BallLaw<'_> {
+        self.law.law(centrifugal)
+    }
+
+    fn trigonometry(&self, _: &BallBearing) -> Trigonometry {
+        self.trigonometry
+    }
+}
+
 /// The stiffness of a statically loaded bearing over one ball passage.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BallPassage {
@@ -101,6 +161,15 @@ impl BallPassage {
 }
 
 impl BallBearing {
+    /// The contact of this bearing prepared for [`Self::ball_set_state`]: tabulating the
+    /// ball law costs about as much as a few hundred ball evaluations, once.
+    pub fn ball_set_contact(&self) -> BallSetContact {
+        BallSetContact {
+            law: self.contact().tabulate(),
+            trigonometry: Trigonometry::of(self),
+        }
+    }
+
     /// Force and tangent stiffness of the bearing for the inner-ring displacement `(x, y)`
     /// [m] relative to the outer ring, the cage angle `cage_angle` [rad] (ball `k` at
     /// `theta_k = 2 pi k/Nb + cage_angle`) and the centrifugal force of one ball
@@ -120,7 +189,7 @@ impl BallBearing {
         centrifugal: f64,
     ) -> (Vector2<f64>, Matrix2<f64>) {
         let set = self.ball_set(
-            &self.contact(),
+            &self.ball_set_contact(),
             &Vector2::new(x, y),
             cage_angle,
             centrifugal,
@@ -130,12 +199,12 @@ impl BallBearing {
 
     /// The ball set's force, tangent stiffness, loaded balls and largest ball load at the
     /// inner-ring displacement `(x, y)` [m], cage angle `cage_angle` [rad] and ball
-    /// centrifugal force `centrifugal` [N], with the contact constants `contact` prepared
-    /// once by [`BallBearing::contact`] (the hot path of the equations of motion: no
-    /// allocation, no curvature work).
+    /// centrifugal force `centrifugal` [N], with the contact `contact` prepared once by
+    /// [`BallBearing::ball_set_contact`] of this bearing (the hot path of the equations of
+    /// motion: no allocation, no curvature work, no iteration).
     pub fn ball_set_state(
         &self,
-        contact: &HertzContact,
+        contact: &BallSetContact,
         x: f64,
         y: f64,
         cage_angle: f64,
@@ -213,7 +282,7 @@ impl BallBearing {
             .iter()
             .map(|&angle| self.static_displacement(load, angle, centrifugal))
             .collect::<Result<Vec<_>, _>>()?;
-        let contact = self.contact();
+        let contact = self.ball_set_contact();
         let stiffness: Vec<Matrix2<f64>> = cage_angle
             .iter()
             .zip(&displacement)
@@ -240,12 +309,16 @@ impl BallBearing {
     /// Force, tangent stiffness and potential of all balls at displacement `u` [m].
     fn ball_set(
         &self,
-        contact: &HertzContact,
+        contact: &impl SetContact,
         u: &Vector2<f64>,
         cage_angle: f64,
         centrifugal: f64,
     ) -> BallSet {
-        let cos_beta = self.contact_angle.cos();
+        let Trigonometry {
+            cos_beta,
+            spacing_sin: s,
+            spacing_cos: c,
+        } = contact.trigonometry(self);
         let mut set = BallSet {
             force: Vector2::zeros(),
             stiffness: Matrix2::zeros(),
@@ -254,25 +327,31 @@ impl BallBearing {
             loaded: 0,
             max_load: 0.0,
         };
-        let law = contact.law(centrifugal);
+        let law = contact.ball_law(centrifugal);
         // Ball k's direction is ball 0's turned k ball spacings: one rotation
         // per ball instead of a sine and cosine (round-off ~1e-15 over 100 balls).
         let mut n = self.ball_direction(0, cage_angle);
-        let (s, c) = (TAU / f64::from(self.balls)).sin_cos();
         let half_clearance = 0.5 * self.diametral_clearance;
+        let cos2_beta = cos_beta * cos_beta;
         for _ in 0..self.balls {
-            let ball = law.load((u.dot(&n) - half_clearance) * cos_beta);
-            set.force += ball.inner * cos_beta * n;
-            let w = ball.stiffness * cos_beta * cos_beta;
-            let xy = w * n.x * n.y;
-            set.stiffness += Matrix2::new(w * n.x * n.x, xy, xy, w * n.y * n.y);
+            let approach = (u.dot(&n) - half_clearance) * cos_beta;
+            let m = n;
+            n = Vector2::new(c * n.x - s * n.y, s * n.x + c * n.y);
+            // An unloaded ball adds nothing; a NaN approach (or law) goes on to give NaN.
+            if approach <= law.free() {
+                continue;
+            }
+            let ball = law.load(approach);
+            set.force += ball.inner * cos_beta * m;
+            let w = ball.stiffness * cos2_beta;
+            let xy = w * m.x * m.y;
+            set.stiffness += Matrix2::new(w * m.x * m.x, xy, xy, w * m.y * m.y);
             set.energy += ball.energy;
             set.load_sum += ball.inner;
             if ball.inner > 0.0 {
                 set.loaded += 1;
                 set.max_load = set.max_load.max(ball.inner);
             }
-            n = Vector2::new(c * n.x - s * n.y, s * n.x + c * n.y);
         }
         set
     }
@@ -323,7 +402,7 @@ struct State {
 /// The static balance `f(u) = load` of one bearing at one cage angle.
 struct StaticProblem<'a> {
     bearing: &'a BallBearing,
-    contact: HertzContact,
+    contact: BallSetContact,
     load: Vector2<f64>,
     cage_angle: f64,
     centrifugal: f64,
@@ -341,10 +420,10 @@ impl<'a> StaticProblem<'a> {
         cage_angle: f64,
         centrifugal: f64,
     ) -> Self {
-        let contact = bearing.contact();
+        let contact = bearing.ball_set_contact();
         let cos_beta = bearing.contact_angle.cos();
         let q_max = STRIBECK * load.norm() / (f64::from(bearing.balls) * cos_beta);
-        let deflection = contact.approach(q_max, centrifugal) / cos_beta;
+        let deflection = contact.law.contact.approach(q_max, centrifugal) / cos_beta;
         Self {
             bearing,
             contact,

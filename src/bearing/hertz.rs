@@ -9,12 +9,15 @@ use super::BallBearing;
 /// monotonically in a handful.
 const MAX_BALL_ITERATIONS: usize = 60;
 
-/// Newton steps of the polynomial form tried before the bracketed iteration.
-const POLYNOMIAL_ITERATIONS: usize = 6;
-
 /// Relative Newton step [1] below which the inner-race deflection counts as converged:
 /// the convergence is quadratic, so the corrected value is then accurate to ~1e-16.
 const BALL_TOLERANCE: f64 = 1e-8;
+
+/// Cells of the tabulated ball law, uniform in `q` on `[0, 1]` (see [`TabulatedLaw`]).
+/// With 64 the cubic Hermite interpolant is within ~6e-8 of `tau` and `omega` for any
+/// `K_i/K_o` from 0.3 to 3 (the error falls as the fourth power of the cell width); the
+/// Newton step that follows squares that to round-off. 4 KiB per bearing.
+const LAW_CELLS: usize = 64;
 
 /// One of the two races a ball touches.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -138,39 +141,161 @@ impl HertzContact {
     }
 
     /// The load law of a ball at centrifugal force `centrifugal` [N], prepared once for
-    /// the many balls and approaches of one evaluation.
-    pub(super) fn law(&self, centrifugal: f64) -> BallLaw {
+    /// the many balls and approaches of one evaluation; each ball is solved by the
+    /// bracketed iteration [`BallLaw::inner_deflection`] (see [`TabulatedLaw`] for the
+    /// fast law of the hot path).
+    pub(super) fn law(&self, centrifugal: f64) -> BallLaw<'static> {
+        self.law_with(None, centrifugal)
+    }
+
+    fn law_with<'a>(&self, table: Option<&'a LawCells>, centrifugal: f64) -> BallLaw<'a> {
+        // One cube root per law: `free` is its square.
+        let root_free = if centrifugal == 0.0 {
+            0.0
+        } else {
+            deflection_root(centrifugal, self.outer)
+        };
         BallLaw {
             inner: self.inner,
             outer: self.outer,
             centrifugal,
-            free: if centrifugal == 0.0 {
-                0.0
-            } else {
-                deflection(centrifugal, self.outer)
-            },
+            free: root_free * root_free,
+            root_free,
             split: self.split,
+            table,
         }
+    }
+
+    /// The ball law of these constants tabulated once (see [`TabulatedLaw`]).
+    pub(super) fn tabulate(&self) -> TabulatedLaw {
+        TabulatedLaw::new(*self)
+    }
+}
+
+/// Cubic coefficients of the normalized law per cell (see [`TabulatedLaw`]).
+type LawCells = [[f64; 8]; LAW_CELLS];
+
+/// The load law of a bearing's balls tabulated once, for the hot path: a ball then costs
+/// one square root, three divisions and no iteration, exact to round-off.
+///
+/// In units of the centrifugal indentation `l = (F_c/K_o)^(2/3)`, the deflection roots
+/// `t = sqrt(s_i)`, `w = sqrt(s_o)` of a ball at approach `a > l` are `t = sqrt(l) tau`,
+/// `w = sqrt(l) omega` with `tau^2 + omega^2 = a/l` and `omega^3 = rho tau^3 + 1`,
+/// `rho = K_i/K_o`: one curve per bearing, whatever `F_c`. Along it, with
+/// `z = sqrt(a/l - 1)` (so `z^2 = (a - l)/l`, exact near first touch) and
+/// `q = z/(1 + z)` in `[0, 1]`, both `g = tau/z` and `m = omega/(1 + z)` are analytic on
+/// the closed interval: `g -> 1`, `m -> 1` at first touch (`tau ~ z`, `omega ~ 1`) and
+/// `g -> sqrt(split)`, `m -> sqrt(1 - split)` as `a/l -> infinity` (the law without
+/// centrifugal force; both analytic in `1/z` there). They are tabulated at `q = j/64`
+/// with their exact derivatives (cubic Hermite, as polynomial coefficients per cell).
+/// A ball needs `sqrt(a - l)` and `q = sqrt(a - l)/(sqrt(a - l) + sqrt(l))`, no
+/// division by `l`; then `t = sqrt(a - l) g`, `w = (sqrt(a - l) + sqrt(l)) m` within
+/// ~6e-8, and one Newton step on `t^2 + w^2 = a`, `K_o w^3 = K_i t^3 + F_c` makes them
+/// exact to round-off (quadratic convergence). `F_c = 0` keeps its closed form.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct TabulatedLaw {
+    pub(super) contact: HertzContact,
+    /// Per cell, the coefficients `c_0..c_3` of `g = c_0 + c_1 u + c_2 u^2 + c_3 u^3`
+    /// (first four) and of `m` (last four) in the cell's coordinate `u` in `[0, 1]`.
+    cells: Box<LawCells>,
+}
+
+impl TabulatedLaw {
+    fn new(contact: HertzContact) -> Self {
+        let width = 1.0 / LAW_CELLS as f64;
+        let node = |j: usize| Self::node(&contact, j as f64 * width);
+        let mut cells = Box::new([[0.0; 8]; LAW_CELLS]);
+        let mut left = node(0);
+        for (j, cell) in cells.iter_mut().enumerate() {
+            let right = node(j + 1);
+            for (k, p) in [0, 2].into_iter().enumerate() {
+                // Hermite data (values, slopes per unit u) to monomial coefficients.
+                let (p0, p1) = (left[p], right[p]);
+                let (d0, d1) = (width * left[p + 1], width * right[p + 1]);
+                cell[4 * k..4 * k + 4].copy_from_slice(&[
+                    p0,
+                    d0,
+                    3.0 * (p1 - p0) - 2.0 * d0 - d1,
+                    2.0 * (p0 - p1) + d0 + d1,
+                ]);
+            }
+            left = right;
+        }
+        Self { contact, cells }
+    }
+
+    /// `[g, dg/dq, m, dm/dq]` at `q` in `[0, 1]`, from the normalized ball
+    /// (`K_i = rho`, `K_o = 1`, `F_c = 1`, so `l = 1`) solved by the bracketed iteration.
+    /// Derivatives along the curve: `2 tau tau' + 2 omega omega' = 2 z` and
+    /// `omega^2 omega' = rho tau^2 tau'` give `tau' = z omega/(tau (omega + rho tau))`;
+    /// `dq/dz = 1/(1 + z)^2`. The ends are the limits: `tau = z (1 - rho z/3 + ...)`,
+    /// `omega = 1 + O(z^3)` at `q = 0`; at `q = 1`, `g' = 0` and `m' = m`.
+    fn node(contact: &HertzContact, q: f64) -> [f64; 4] {
+        let (rho, split) = (contact.inner / contact.outer, contact.split);
+        if q == 0.0 {
+            return [1.0, -rho / 3.0, 1.0, -1.0];
+        }
+        if q == 1.0 {
+            let m = (1.0 - split).sqrt();
+            return [split.sqrt(), 0.0, m, m];
+        }
+        let z = q / (1.0 - q);
+        let normalized = HertzContact {
+            inner: rho,
+            outer: 1.0,
+            ..*contact
+        }
+        .law(1.0);
+        let sigma = normalized.inner_deflection(1.0 + z * z);
+        let tau = sigma.sqrt();
+        let omega = (rho * sigma * tau + 1.0).cbrt();
+        let d_tau = z * omega / (tau * (omega + rho * tau));
+        let d_omega = rho * sigma * d_tau / (omega * omega);
+        let (g, m) = (tau / z, omega / (1.0 + z));
+        let jacobian = (1.0 + z) * (1.0 + z);
+        [
+            g,
+            jacobian * (d_tau - g) / z,
+            m,
+            jacobian * (d_omega - m) / (1.0 + z),
+        ]
+    }
+
+    /// The law at centrifugal force `centrifugal` [N] (see [`HertzContact::law`]).
+    pub(super) fn law(&self, centrifugal: f64) -> BallLaw<'_> {
+        self.contact.law_with(Some(&self.cells), centrifugal)
     }
 }
 
 /// Contact constants of a ball at one centrifugal force.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct BallLaw {
+pub(super) struct BallLaw<'a> {
     /// `K_i`, `K_o` [N/m^1.5].
     inner: f64,
     outer: f64,
     /// `F_c` [N].
     centrifugal: f64,
-    /// Outer-race indentation by `F_c` alone, `(F_c/K_o)^(2/3)` [m].
+    /// Outer-race indentation by `F_c` alone, `l = (F_c/K_o)^(2/3)` [m].
     free: f64,
+    /// Its square root `sqrt(l)` [m^0.5].
+    root_free: f64,
     /// Share of the approach taken by the inner contact without centrifugal force,
     /// `1/(1 + (K_i/K_o)^(2/3))` [1].
     split: f64,
+    /// The tabulated normalized law (see [`TabulatedLaw`]); without it each ball is
+    /// solved by the bracketed iteration.
+    table: Option<&'a LawCells>,
 }
 
-impl BallLaw {
+impl BallLaw<'_> {
+    /// The outer-race indentation `l` [m] by the centrifugal force alone: the ball
+    /// touches the inner race only at larger approaches.
+    pub(super) fn free(&self) -> f64 {
+        self.free
+    }
+
     /// See [`HertzContact::ball_load`].
+    #[inline]
     pub(super) fn load(&self, approach: f64) -> BallLoad {
         let (fc, free) = (self.centrifugal, self.free);
         if approach <= free {
@@ -183,13 +308,15 @@ impl BallLaw {
         }
         let (root_i, root_o) = self.deflection_roots(approach);
         let (s_i, s_o) = (root_i * root_i, root_o * root_o);
-        let inner = self.inner * s_i * root_i;
+        let (k_i, k_o) = (self.inner * root_i, self.outer * root_o);
+        let inner = k_i * s_i;
         let outer = inner + fc;
         BallLoad {
             inner,
             outer,
-            // (2/3) K^(-2/3) Q^(-1/3) = (2/3) / (K sqrt(delta)) for each contact.
-            stiffness: 1.5 / (1.0 / (self.inner * root_i) + 1.0 / (self.outer * root_o)),
+            // (2/3) K^(-2/3) Q^(-1/3) = (2/3) / (K sqrt(delta)) for each contact in
+            // series: 1.5 / (1/k_i + 1/k_o) with one division.
+            stiffness: 1.5 * k_i * k_o / (k_i + k_o),
             // Integral of Q_i over the approach: (2/5) Q delta per contact, less the work
             // F_c (s_o - free) of the centrifugal force, relative to the state at `free`.
             energy: 0.4 * (inner * s_i + outer * s_o) + fc * (0.6 * free - s_o),
@@ -197,35 +324,43 @@ impl BallLaw {
     }
 
     /// Square roots (t, w) of the inner- and outer-race deflections at
-    /// `approach` > `free`: t² + w² = approach and K_o w³ = K_i t³ + F_c, a
-    /// polynomial system that Newton solves in a few steps from the solution
-    /// without centrifugal force (the hot path: no roots of fractional order).
-    /// Where it does not settle at once (near first touch, or a centrifugal
-    /// force comparable to the load) the bracketed scalar iteration
-    /// [`Self::inner_deflection`] decides.
+    /// `approach` > `free`: t² + w² = approach and K_o w³ = K_i t³ + F_c. Without
+    /// centrifugal force in closed form; otherwise from the table, polished by one
+    /// Newton step (see [`TabulatedLaw`]), or without one by the bracketed iteration
+    /// [`Self::inner_deflection`].
+    #[inline]
     fn deflection_roots(&self, approach: f64) -> (f64, f64) {
+        if self.centrifugal == 0.0 {
+            let s = self.split * approach;
+            return (s.sqrt(), (approach - s).sqrt());
+        }
+        let Some(cells) = self.table else {
+            let s = self.inner_deflection(approach);
+            return (s.sqrt(), (approach - s).sqrt());
+        };
         let (ki, ko, fc) = (self.inner, self.outer, self.centrifugal);
-        let s0 = self.split * approach;
-        if fc == 0.0 {
-            return (s0.sqrt(), (approach - s0).sqrt());
-        }
-        let (mut t, mut w) = (s0.sqrt(), (approach - s0).sqrt());
-        for _ in 0..POLYNOMIAL_ITERATIONS {
-            let f1 = t * t + w * w - approach;
-            let f2 = ko * w * w * w - ki * t * t * t - fc;
-            // J = [[2t, 2w], [−3K_i t², 3K_o w²]].
-            let (a, b, c, d) = (2.0 * t, 2.0 * w, -3.0 * ki * t * t, 3.0 * ko * w * w);
-            let det = a * d - b * c;
-            let dt = (f1 * d - b * f2) / det;
-            let dw = (a * f2 - c * f1) / det;
-            t -= dt;
-            w -= dw;
-            if dt.abs() <= BALL_TOLERANCE * t && dw.abs() <= BALL_TOLERANCE * w && t > 0.0 {
-                return (t, w);
-            }
-        }
-        let s = self.inner_deflection(approach);
-        (s.sqrt(), (approach - s).sqrt())
+        // Exact for approaches near `free` (Sterbenz): the table's variable is
+        // z = sqrt(beyond/free), q = z/(1 + z).
+        let beyond = (approach - self.free).sqrt();
+        let q = beyond / (beyond + self.root_free);
+        let x = q * LAW_CELLS as f64;
+        // q = 1 (a centrifugal force whose indentation underflows) is the last cell's end;
+        // a NaN q casts to cell 0 and stays NaN.
+        let cell = (x as usize).min(LAW_CELLS - 1);
+        let u = x - cell as f64;
+        let c = &cells[cell];
+        let g = c[0] + u * (c[1] + u * (c[2] + u * c[3]));
+        let m = c[4] + u * (c[5] + u * (c[6] + u * c[7]));
+        let (t, w) = (beyond * g, (beyond + self.root_free) * m);
+        // One Newton step; J = [[2t, 2w], [−3K_i t², 3K_o w²]], det J = 6 t w (K_o w + K_i t).
+        let (kt, kw) = (ki * t, ko * w);
+        let f1 = t * t + w * w - approach;
+        let f2 = kw * w * w - kt * t * t - fc;
+        let scale = 1.0 / (6.0 * t * w * (kw + kt));
+        (
+            t - w * scale * (3.0 * kw * f1 - 2.0 * f2),
+            w - t * scale * (3.0 * kt * f1 + 2.0 * f2),
+        )
     }
 
     /// Inner-race deflection `s` [m] of a ball at `approach` > `free`: the root of
@@ -267,13 +402,18 @@ impl BallLaw {
 /// Hertz deflection `(Q/K)^(2/3)` [m] of a contact with constant `k` [N/m^1.5] under the
 /// load `load` [N].
 fn deflection(load: f64, k: f64) -> f64 {
-    // cbrt² rather than powf(2/3): several times cheaper in the hot path;
+    let root = deflection_root(load, k);
+    root * root
+}
+
+/// Square root of the Hertz deflection, `(Q/K)^(1/3)` [m^0.5].
+fn deflection_root(load: f64, k: f64) -> f64 {
+    // cbrt rather than powf(1/3): several times cheaper in the hot path;
     // a negative load stays NaN, as powf gives it.
     if load < 0.0 {
         return f64::NAN;
     }
-    let root = (load / k).cbrt();
-    root * root
+    (load / k).cbrt()
 }
 
 #[cfg(test)]
@@ -351,5 +491,103 @@ mod tests {
     fn nan_input_gives_nan_not_a_panic() {
         assert!(contact().ball_load(f64::NAN, 1.0).inner.is_nan());
         assert!(contact().ball_load(1e-5, -1.0).inner.is_nan());
+    }
+
+    /// Contact constants with `K_i = rho K_o`.
+    fn contact_with_ratio(rho: f64) -> HertzContact {
+        let (inner, outer): (f64, f64) = (rho * 2.7e10, 2.7e10);
+        let (ci, co) = (inner.powf(-2.0 / 3.0), outer.powf(-2.0 / 3.0));
+        HertzContact {
+            inner,
+            outer,
+            combined: (ci + co).powf(-1.5),
+            split: ci / (ci + co),
+        }
+    }
+
+    /// Approaches [m] from just above first touch to far beyond at centrifugal
+    /// force `fc`: `free (1 + z^2)` over z from 1e-6 to 1e5 (geometrically), and
+    /// uniformly over the table's variable `q = z/(1 + z)`; for `fc = 0`, 1 nm to 1 mm.
+    fn approaches(c: &HertzContact, fc: f64) -> Vec<f64> {
+        let free = deflection(fc, c.outer);
+        if fc == 0.0 {
+            return (0..=120)
+                .map(|k| 1e-9 * 10f64.powf(0.05 * k as f64))
+                .collect();
+        }
+        let geometric = (0..=440).map(|k| 1e-6 * 10f64.powf(0.025 * k as f64));
+        let uniform = (0..4 * LAW_CELLS).map(|j| {
+            let q = (j as f64 + 0.5) / (4 * LAW_CELLS) as f64;
+            q / (1.0 - q)
+        });
+        geometric
+            .chain(uniform)
+            .map(|z| free * (1.0 + z * z))
+            .collect()
+    }
+
+    #[test]
+    fn the_tabulated_law_matches_the_bracketed_iteration() {
+        // Ball loads of a few mN to ~100 kN against centrifugal forces from none to
+        // far above them, for contact ratios K_i/K_o from 0.3 to 3.
+        for rho in [0.3, 0.6, 26.0 / 27.0, 1.5, 3.0] {
+            let c = contact_with_ratio(rho);
+            let table = c.tabulate();
+            for fc in [0.0, 1e-6, 0.03, 1.0, 50.0, 3e3, 1e5] {
+                let (fast, reference) = (table.law(fc), c.law(fc));
+                for a in approaches(&c, fc) {
+                    let (ball, exact) = (fast.load(a), reference.load(a));
+                    // The law is ill-conditioned at first touch: Q_i ~ (a - free)^1.5,
+                    // so a few ulps of `a` or `free` weigh 1/(a - free) there; the
+                    // reference is no more exact than that.
+                    let tolerance = 1e-12 + 8.0 * f64::EPSILON * a / (a - fast.free);
+                    let close = |x: f64, y: f64| (x - y).abs() <= tolerance * y.abs();
+                    // The energy is a difference of terms ~ Q_o s_o: round-off of those.
+                    let energy_round_off = 8.0 * f64::EPSILON * exact.outer * a;
+                    assert!(
+                        close(ball.inner, exact.inner)
+                            && close(ball.outer, exact.outer)
+                            && close(ball.stiffness, exact.stiffness)
+                            && (ball.energy - exact.energy).abs()
+                                <= tolerance * exact.energy.abs() + energy_round_off,
+                        "rho {rho}, fc {fc}, a {a:e}: {ball:?} vs {exact:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_tabulated_stiffness_is_the_derivative_of_the_load() {
+        for rho in [0.3, 26.0 / 27.0, 3.0] {
+            let c = contact_with_ratio(rho);
+            let table = c.tabulate();
+            for fc in [0.0, 0.03, 50.0, 1e5] {
+                let law = table.law(fc);
+                // Difference quotients need the law well conditioned (see above).
+                let resolved = approaches(&c, fc)
+                    .into_iter()
+                    .filter(|&a| a - law.free >= 1e-3 * a);
+                for a in resolved.step_by(5) {
+                    let (minus, plus) = (a - 1e-5 * (a - law.free), a + 1e-5 * (a - law.free));
+                    let (lo, hi) = (law.load(minus), law.load(plus));
+                    let ball = law.load(a);
+                    let k_fd = (hi.inner - lo.inner) / (plus - minus);
+                    let q_fd = (hi.energy - lo.energy) / (plus - minus);
+                    assert!(
+                        (ball.stiffness - k_fd).abs() < 1e-6 * ball.stiffness,
+                        "rho {rho}, fc {fc}, a {a:e}: {} vs {k_fd}",
+                        ball.stiffness
+                    );
+                    // The energy's round-off (see above) over the step.
+                    let round_off = 8.0 * f64::EPSILON * ball.outer * a / (plus - minus);
+                    assert!(
+                        (ball.inner - q_fd).abs() < 1e-6 * ball.inner + round_off,
+                        "rho {rho}, fc {fc}, a {a:e}: {} vs {q_fd}",
+                        ball.inner
+                    );
+                }
+            }
+        }
     }
 }

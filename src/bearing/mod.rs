@@ -28,7 +28,7 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::Vector2;
 
-pub use distribution::{BallPassage, BallSetState};
+pub use distribution::{BallPassage, BallSetContact, BallSetState};
 pub use error::BearingError;
 pub use hertz::{BallLoad, HertzContact};
 

@@ -11,7 +11,7 @@
 //! tangent stiffness (the mean of its principal values), so a ring floating
 //! in its clearance is undamped, as it is unsprung.
 
-use crate::bearing::{BallBearing, HertzContact};
+use crate::bearing::{BallBearing, BallSetContact};
 use crate::params::Params;
 use crate::system::{operating_points, PlanetarySystem, Support};
 
@@ -21,7 +21,7 @@ use super::model::Kinematics;
 #[derive(Debug, Clone, PartialEq)]
 pub struct BallContact {
     bearing: BallBearing,
-    contact: HertzContact,
+    contact: BallSetContact,
     /// Cage angle relative to the ring of the displacement's frame per radian
     /// of θ (the sun angle relative to the carrier): a kinematic ratio, the
     /// same at every speed and for either sign of it.
@@ -129,7 +129,7 @@ pub fn support_laws(p: &Params, sys: &PlanetarySystem) -> [SupportLaw; 3] {
         };
         SupportLaw::Hertz(BallContact {
             bearing: op.bearing,
-            contact: op.bearing.contact(),
+            contact: op.bearing.ball_set_contact(),
             ratio: (op.cage_speed() - frame_ring) / relative,
         })
     };
