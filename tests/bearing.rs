@@ -352,6 +352,52 @@ fn centrifugal_force_unloads_the_inner_race_of_lightly_loaded_balls() {
     assert!(b.ball_load(3e-6, fc).inner < b.ball_load(3e-6, 0.0).inner);
 }
 
+#[test]
+fn the_hot_path_sums_the_ball_by_ball_law() {
+    // `ball_set_state` (tabulated law, balls in groups) against the sum over
+    // `ball_loads` (each ball by the bracketed iteration), with clearance, a contact
+    // angle, and centrifugal forces from none to far above the ball loads.
+    let b = BallBearing {
+        contact_angle: 0.2,
+        ..with_clearance(6e-6)
+    };
+    let contact = b.ball_set_contact();
+    let cos_beta = b.contact_angle.cos();
+    for fc in [0.0, 0.03, 5.0, 500.0] {
+        for (j, cage) in [0.0, 0.37, 2.9, -41.3].into_iter().enumerate() {
+            let angle = 1.1 * j as f64;
+            for reach in [2e-6, 8e-6, 20e-6, 60e-6] {
+                let u = Vector2::new(angle.cos(), angle.sin()) * reach;
+                let state = b.ball_set_state(&contact, u.x, u.y, cage, fc);
+                let (mut force, mut stiffness) = (Vector2::zeros(), Matrix2::zeros());
+                let (mut loaded, mut max_load, mut load_sum) = (0, 0.0_f64, 0.0);
+                for (k, ball) in b.ball_loads(u, cage, fc).iter().enumerate() {
+                    let theta = TAU * k as f64 / f64::from(b.balls) + cage;
+                    let n = Vector2::new(theta.cos(), theta.sin());
+                    force += ball.inner * cos_beta * n;
+                    stiffness += ball.stiffness * cos_beta * cos_beta * n * n.transpose();
+                    if ball.inner > 0.0 {
+                        loaded += 1;
+                        max_load = max_load.max(ball.inner);
+                        load_sum += ball.inner;
+                    }
+                }
+                let case = format!("fc {fc}, cage {cage}, u {u:?}");
+                assert_eq!(state.loaded_balls, loaded, "{case}");
+                assert!(
+                    (state.max_ball_load - max_load).abs() <= 1e-12 * max_load,
+                    "{case}"
+                );
+                assert!((state.force - force).norm() <= 1e-12 * load_sum, "{case}");
+                assert!(
+                    (state.stiffness - stiffness).norm() <= 1e-12 * stiffness.norm(),
+                    "{case}"
+                );
+            }
+        }
+    }
+}
+
 // 6. Force balance and tangent matrix --------------------------------------------------
 
 #[test]

@@ -24,6 +24,14 @@ const FORCE_TOLERANCE: f64 = 1e-13;
 /// Sufficient-decrease factor of the line search (Armijo).
 const ARMIJO: f64 = 1e-4;
 
+/// Balls whose approaches are collected in one go before the loaded ones' laws are
+/// evaluated (see [`BallBearing::ball_set`]); more balls take several batches.
+const BATCH: usize = 16;
+
+/// Loaded balls whose laws are evaluated together, step by step (see
+/// [`super::hertz::BallLaw::loaded`]).
+const LANES: usize = 2;
+
 /// Sum over the balls at one displacement.
 #[derive(Debug, Clone, Copy)]
 struct BallSet {
@@ -333,24 +341,44 @@ impl BallBearing {
         let mut n = self.ball_direction(0, cage_angle);
         let half_clearance = 0.5 * self.diametral_clearance;
         let cos2_beta = cos_beta * cos_beta;
-        for _ in 0..self.balls {
-            let approach = (u.dot(&n) - half_clearance) * cos_beta;
-            let m = n;
-            n = Vector2::new(c * n.x - s * n.y, s * n.x + c * n.y);
-            // An unloaded ball adds nothing; a NaN approach (or law) goes on to give NaN.
-            if approach <= law.free() {
-                continue;
+        // In batches: first the approaches, keeping the loaded balls without a branch,
+        // then the loaded balls' laws, independent of each other, so that the
+        // processor overlaps their long chains of roots and divisions.
+        let mut approaches = [0.0; BATCH];
+        let mut directions = [Vector2::zeros(); BATCH];
+        let mut remaining = self.balls as usize;
+        while remaining > 0 {
+            let mut loaded = 0;
+            for _ in 0..remaining.min(BATCH) {
+                let approach = (u.dot(&n) - half_clearance) * cos_beta;
+                approaches[loaded] = approach;
+                directions[loaded] = n;
+                // An unloaded ball adds nothing; a NaN approach (or law) goes on to
+                // give NaN.
+                let unloaded = approach <= law.free();
+                loaded += usize::from(!unloaded);
+                n = Vector2::new(c * n.x - s * n.y, s * n.x + c * n.y);
             }
-            let ball = law.load(approach);
-            set.force += ball.inner * cos_beta * m;
-            let w = ball.stiffness * cos2_beta;
-            let xy = w * m.x * m.y;
-            set.stiffness += Matrix2::new(w * m.x * m.x, xy, xy, w * m.y * m.y);
-            set.energy += ball.energy;
-            set.load_sum += ball.inner;
-            if ball.inner > 0.0 {
-                set.loaded += 1;
-                set.max_load = set.max_load.max(ball.inner);
+            remaining -= remaining.min(BATCH);
+            // In groups of LANES; the last group repeats its first ball and drops the
+            // copies.
+            for group in (0..loaded).step_by(LANES) {
+                let lanes = LANES.min(loaded - group);
+                let balls = law.loaded(std::array::from_fn::<_, LANES, _>(|l| {
+                    approaches[group + if l < lanes { l } else { 0 }]
+                }));
+                for (ball, m) in balls.iter().zip(&directions[group..]).take(lanes) {
+                    set.force += ball.inner * cos_beta * m;
+                    let w = ball.stiffness * cos2_beta;
+                    let xy = w * m.x * m.y;
+                    set.stiffness += Matrix2::new(w * m.x * m.x, xy, xy, w * m.y * m.y);
+                    set.energy += ball.energy;
+                    set.load_sum += ball.inner;
+                    if ball.inner > 0.0 {
+                        set.loaded += 1;
+                        set.max_load = set.max_load.max(ball.inner);
+                    }
+                }
             }
         }
         set

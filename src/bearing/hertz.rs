@@ -295,32 +295,43 @@ impl BallLaw<'_> {
     }
 
     /// See [`HertzContact::ball_load`].
-    #[inline]
     pub(super) fn load(&self, approach: f64) -> BallLoad {
-        let (fc, free) = (self.centrifugal, self.free);
-        if approach <= free {
+        if approach <= self.free {
             return BallLoad {
                 inner: 0.0,
-                outer: fc,
+                outer: self.centrifugal,
                 stiffness: 0.0,
                 energy: 0.0,
             };
         }
+        let [ball] = self.loaded([approach]);
+        ball
+    }
+
+    /// The loads of `N` balls at approaches beyond `free` (or NaN) at once, step by
+    /// step across the balls: their chains of roots and divisions are independent, so
+    /// the processor overlaps them (and the compiler may pair them in vector registers).
+    #[inline]
+    pub(super) fn loaded<const N: usize>(&self, approach: [f64; N]) -> [BallLoad; N] {
+        let (fc, free) = (self.centrifugal, self.free);
         let (root_i, root_o) = self.deflection_roots(approach);
-        let (s_i, s_o) = (root_i * root_i, root_o * root_o);
-        let (k_i, k_o) = (self.inner * root_i, self.outer * root_o);
-        let inner = k_i * s_i;
-        let outer = inner + fc;
-        BallLoad {
-            inner,
-            outer,
-            // (2/3) K^(-2/3) Q^(-1/3) = (2/3) / (K sqrt(delta)) for each contact in
-            // series: 1.5 / (1/k_i + 1/k_o) with one division.
-            stiffness: 1.5 * k_i * k_o / (k_i + k_o),
-            // Integral of Q_i over the approach: (2/5) Q delta per contact, less the work
-            // F_c (s_o - free) of the centrifugal force, relative to the state at `free`.
-            energy: 0.4 * (inner * s_i + outer * s_o) + fc * (0.6 * free - s_o),
-        }
+        std::array::from_fn(|l| {
+            let (s_i, s_o) = (root_i[l] * root_i[l], root_o[l] * root_o[l]);
+            let (k_i, k_o) = (self.inner * root_i[l], self.outer * root_o[l]);
+            let inner = k_i * s_i;
+            let outer = inner + fc;
+            BallLoad {
+                inner,
+                outer,
+                // (2/3) K^(-2/3) Q^(-1/3) = (2/3) / (K sqrt(delta)) for each contact in
+                // series: 1.5 / (1/k_i + 1/k_o) with one division.
+                stiffness: 1.5 * k_i * k_o / (k_i + k_o),
+                // Integral of Q_i over the approach: (2/5) Q delta per contact, less the
+                // work F_c (s_o - free) of the centrifugal force, relative to the state
+                // at `free`.
+                energy: 0.4 * (inner * s_i + outer * s_o) + fc * (0.6 * free - s_o),
+            }
+        })
     }
 
     /// Square roots (t, w) of the inner- and outer-race deflections at
@@ -329,38 +340,48 @@ impl BallLaw<'_> {
     /// Newton step (see [`TabulatedLaw`]), or without one by the bracketed iteration
     /// [`Self::inner_deflection`].
     #[inline]
-    fn deflection_roots(&self, approach: f64) -> (f64, f64) {
-        if self.centrifugal == 0.0 {
-            let s = self.split * approach;
-            return (s.sqrt(), (approach - s).sqrt());
-        }
-        let Some(cells) = self.table else {
-            let s = self.inner_deflection(approach);
-            return (s.sqrt(), (approach - s).sqrt());
+    fn deflection_roots<const N: usize>(&self, approach: [f64; N]) -> ([f64; N], [f64; N]) {
+        let split = |s: f64, a: f64| (s.sqrt(), (a - s).sqrt());
+        let Some(cells) = self.table.filter(|_| self.centrifugal != 0.0) else {
+            let roots = approach.map(|a| {
+                let s = if self.centrifugal == 0.0 {
+                    self.split * a
+                } else {
+                    self.inner_deflection(a)
+                };
+                split(s, a)
+            });
+            return (roots.map(|r| r.0), roots.map(|r| r.1));
         };
-        let (ki, ko, fc) = (self.inner, self.outer, self.centrifugal);
+        let (ki, ko, fc, root_free) = (self.inner, self.outer, self.centrifugal, self.root_free);
         // Exact for approaches near `free` (Sterbenz): the table's variable is
         // z = sqrt(beyond/free), q = z/(1 + z).
-        let beyond = (approach - self.free).sqrt();
-        let q = beyond / (beyond + self.root_free);
-        let x = q * LAW_CELLS as f64;
-        // q = 1 (a centrifugal force whose indentation underflows) is the last cell's end;
-        // a NaN q casts to cell 0 and stays NaN.
-        let cell = (x as usize).min(LAW_CELLS - 1);
-        let u = x - cell as f64;
-        let c = &cells[cell];
-        let g = c[0] + u * (c[1] + u * (c[2] + u * c[3]));
-        let m = c[4] + u * (c[5] + u * (c[6] + u * c[7]));
-        let (t, w) = (beyond * g, (beyond + self.root_free) * m);
+        let beyond = approach.map(|a| (a - self.free).sqrt());
+        let x = beyond.map(|b| b / (b + root_free) * LAW_CELLS as f64);
+        let (mut t, mut w) = ([0.0; N], [0.0; N]);
+        for l in 0..N {
+            // q = 1 (a centrifugal force whose indentation underflows) is the last
+            // cell's end; a NaN q casts to cell 0 and stays NaN.
+            let cell = (x[l] as usize).min(LAW_CELLS - 1);
+            let u = x[l] - cell as f64;
+            let c = &cells[cell];
+            let (u2, b) = (u * u, beyond[l]);
+            // Estrin's scheme: a shorter chain than Horner's.
+            t[l] = b * ((c[0] + c[1] * u) + u2 * (c[2] + c[3] * u));
+            w[l] = (b + root_free) * ((c[4] + c[5] * u) + u2 * (c[6] + c[7] * u));
+        }
         // One Newton step; J = [[2t, 2w], [−3K_i t², 3K_o w²]], det J = 6 t w (K_o w + K_i t).
-        let (kt, kw) = (ki * t, ko * w);
-        let f1 = t * t + w * w - approach;
-        let f2 = kw * w * w - kt * t * t - fc;
-        let scale = 1.0 / (6.0 * t * w * (kw + kt));
-        (
-            t - w * scale * (3.0 * kw * f1 - 2.0 * f2),
-            w - t * scale * (3.0 * kt * f1 + 2.0 * f2),
-        )
+        let mut polished = ([0.0; N], [0.0; N]);
+        for l in 0..N {
+            let (t, w) = (t[l], w[l]);
+            let (kt, kw) = (ki * t, ko * w);
+            let f1 = t * t + w * w - approach[l];
+            let f2 = kw * w * w - kt * t * t - fc;
+            let scale = 1.0 / (6.0 * t * w * (kw + kt));
+            polished.0[l] = t - w * scale * (3.0 * kw * f1 - 2.0 * f2);
+            polished.1[l] = w - t * scale * (3.0 * kt * f1 + 2.0 * f2);
+        }
+        polished
     }
 
     /// Inner-race deflection `s` [m] of a ball at `approach` > `free`: the root of
