@@ -17,20 +17,30 @@ use nalgebra::DMatrix;
 /// Iterations allowed.
 const MAX_ITERATIONS: usize = 200;
 
+/// Stiffness added to every diagonal term, relative to the largest [1].
+const REGULARISATION: f64 = 1e-7;
+
 /// Bisections of one line search.
 const LINE_SEARCH_STEPS: usize = 60;
+
+/// A Newton step moving no coordinate by more than this [m] ends the
+/// iteration: far below any deflection, at the round-off of the forces.
+const STEP_RESOLUTION: f64 = 1e-15;
 
 /// Why the equilibrium was not found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NoEquilibrium {
-    /// Largest force residual left [N].
+    /// Largest force residual left [N], and its coordinate.
     pub residual: f64,
+    pub coordinate: usize,
     pub iterations: usize,
 }
 
 /// Solves R(q) = 0 from `guess`. `residual(q, r)` writes R(q) [N];
 /// `step` is the finite-difference step [m]; the solution is accepted when
-/// the largest residual is below `tolerance` [N].
+/// the largest residual is below `tolerance` [N], or when a Newton step
+/// moves no coordinate by more than [`STEP_RESOLUTION`] (where a contact at
+/// first touch, stiffness tending to zero, slows Newton to a crawl).
 pub fn solve(
     residual: impl Fn(&[f64], &mut [f64]),
     guess: Vec<f64>,
@@ -42,6 +52,11 @@ pub fn solve(
     let mut r = vec![0.0; n];
     residual(&q, &mut r);
     let worst = |r: &[f64]| r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let failure = |r: &[f64], iterations: usize| NoEquilibrium {
+        residual: worst(r),
+        coordinate: (0..r.len()).fold(0, |k, i| if r[i].abs() > r[k].abs() { i } else { k }),
+        iterations,
+    };
     let mut trial = vec![0.0; n];
     let mut r_trial = vec![0.0; n];
     for iteration in 0..MAX_ITERATIONS {
@@ -60,10 +75,7 @@ pub fn solve(
         }
         let h = (&h + h.transpose()) * 0.5;
         let Some(delta) = descent_direction(&h, &r) else {
-            return Err(NoEquilibrium {
-                residual: worst(&r),
-                iterations: iteration,
-            });
+            return Err(failure(&r, iteration));
         };
         let slope = |s: f64, trial: &mut [f64], r_trial: &mut [f64]| {
             for i in 0..n {
@@ -73,6 +85,7 @@ pub fn solve(
             r_trial.iter().zip(&delta).map(|(a, b)| a * b).sum::<f64>()
         };
         let s = line_minimum(|s| slope(s, &mut trial, &mut r_trial));
+        let moved = delta.iter().fold(0.0f64, |m, d| m.max((s * d).abs()));
         for i in 0..n {
             q[i] += s * delta[i];
         }
@@ -80,11 +93,11 @@ pub fn solve(
         if !r.iter().all(|x| x.is_finite()) {
             break;
         }
+        if moved <= STEP_RESOLUTION {
+            return Ok(q);
+        }
     }
-    Err(NoEquilibrium {
-        residual: worst(&r),
-        iterations: MAX_ITERATIONS,
-    })
+    Err(failure(&r, MAX_ITERATIONS))
 }
 
 /// The regularised Newton direction (H + μD)Δ = R with the smallest μ ≥ 0
@@ -100,7 +113,9 @@ fn descent_direction(h: &DMatrix<f64>, r: &[f64]) -> Option<Vec<f64>> {
     while mu < 1e8 {
         let mut a = h.clone();
         for i in 0..n {
-            a[(i, i)] += mu * h[(i, i)].abs().max(1e-9 * scale) + 1e-14 * scale;
+            // The floor keeps directions without stiffness (a body floating
+            // in its clearance or backlash) from taking huge steps on noise.
+            a[(i, i)] += mu * h[(i, i)].abs().max(1e-9 * scale) + REGULARISATION * scale;
         }
         if let Some(d) = a.cholesky().map(|c| c.solve(&rv)) {
             if d.dot(&rv) > 0.0 {

@@ -555,12 +555,15 @@ impl DynamicModel {
             .max(weights)
             .max(1.0);
         let speed = rate / (1.0 - self.system.geometry.carrier_speed(1.0));
-        let guess = self.static_guess(speed, input_torque);
+        let mut guess = self.static_guess(speed, input_torque);
+        // On the pinned plane φᵀMq = 0 from the start.
+        self.remove_rigid(&mut guess);
         super::equilibrium::solve(residual, guess, 1e-10, 1e-9 * scale).map_err(|e| {
             invalid(format!(
-                "no static equilibrium found at input torque {input_torque} N.m and input speed {} rad/s: a force residual of {:e} N is left after {} iterations",
+                "no static equilibrium found at input torque {input_torque} N.m and input speed {} rad/s: a force residual of {:e} N is left on {} after {} iterations",
                 speed,
                 e.residual,
+                self.system.coordinate_names()[e.coordinate],
                 e.iterations
             ))
         })
