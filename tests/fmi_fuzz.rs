@@ -55,7 +55,7 @@ use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 
 /// Longest a single call may take before it counts as a hang: 30 s (the
-/// work budget of one fmi2DoStep is about 1.3 s on an idle core; the margin
+/// work budget of one fmi2DoStep is about 2 s on an idle core; the margin
 /// is for shared, loaded machines), or FUZZ_CALL_BOUND_S seconds (for runs
 /// under valgrind, which is some 50 times slower).
 fn call_bound() -> Duration {

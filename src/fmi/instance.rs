@@ -86,11 +86,11 @@ pub type Logger = Box<dyn Fn(Status, &str, &str) + Send>;
 const MAX_STEP: f64 = 10.0;
 
 /// The work one fmi2DoStep call may do, in evaluations of the equations of
-/// motion (about 1.3 s on one core; some 2 simulated seconds of the paper
-/// case). The cost of a simulated second grows with the speed and a tighter
+/// motion (about 2 s on one core with the contacts evaluated ball by ball
+/// and flank by flank; some 0.7 simulated seconds of the paper case). The cost of a simulated second grows with the speed and a tighter
 /// tolerance, so only a work budget bounds how long a call blocks the
 /// master; a step that needs more ends in fmi2Discard at the time reached.
-const STEP_BUDGET: u64 = 3_000_000;
+const STEP_BUDGET: u64 = 1_000_000;
 
 /// Sample rate of the running indicators [Hz].
 const INDICATOR_RATE: f64 = 20_000.0;
