@@ -153,9 +153,11 @@ fn assert_ends_safely(what: &str, end: &End) {
 // Numerical faults
 // ---------------------------------------------------------------------------
 
-/// Zero mesh and bearing damping and tight meshes: with backlash, contact
-/// loss detunes a resonance and bounds it (the meshes only push); without
-/// it an undamped resonance grows without bound, and must end in Discard.
+/// Zero mesh and bearing damping, tight meshes and linear bearings: with
+/// backlash, contact loss detunes a resonance and bounds it (the meshes only
+/// push), and so does the stiffening of Hertzian balls; without both an
+/// undamped resonance grows without bound, and must end in Discard.
+const LINEAR_BEARINGS: [(&str, i32); 1] = [("bearing.model", 2)];
 const UNDAMPED_TIGHT: [(&str, f64); 4] = [
     ("mesh.damping_ratio", 0.0),
     ("bearing.damping_ratio", 0.0),
@@ -163,7 +165,7 @@ const UNDAMPED_TIGHT: [(&str, f64); 4] = [
     ("mesh.ring_planet_backlash", 0.0),
 ];
 
-/// Undamped tight meshes (`UNDAMPED_TIGHT`), the torque oscillating at
+/// Undamped tight meshes on linear bearings (`UNDAMPED_TIGHT`), the torque oscillating at
 /// natural frequency k (several modes, two amplitudes), 20 steps per period.
 #[test]
 fn undamped_resonance_ends_in_discard_or_stays_finite() {
@@ -171,7 +173,7 @@ fn undamped_resonance_ends_in_discard_or_stays_finite() {
     for k in [2, 4, 6, 7] {
         for amp in [30.0, 3000.0] {
             let f = Fmu::new("resonance");
-            let st = init_with(&f, &UNDAMPED_TIGHT, &[]);
+            let st = init_with(&f, &UNDAMPED_TIGHT, &LINEAR_BEARINGS);
             assert_eq!(st, OK, "{}", f.env.dump());
             let (st, freq) = f.get_real(vr(&format!("modal.frequency[{k}]")));
             assert_eq!(st, OK);
@@ -373,7 +375,7 @@ fn fast_speed_ramp_through_the_resonances() {
 #[test]
 fn after_discard_the_state_machine_and_recovery() {
     let f = Fmu::new("discard");
-    assert_eq!(init_with(&f, &UNDAMPED_TIGHT, &[]), OK);
+    assert_eq!(init_with(&f, &UNDAMPED_TIGHT, &LINEAR_BEARINGS), OK);
     let freq = f.get_real(vr("modal.frequency[6]")).1;
     let (_, saved) = f.get_state();
     let speed = f.get_real(vr("input_speed")).1;
@@ -557,10 +559,17 @@ fn a_step_beyond_the_work_budget_ends_in_discard_at_the_time_reached() {
         "carrier.x",
         "carrier.y",
     ];
+    // At the top of the speed range with 300 N.m: with 30 N.m the meshes
+    // rattle there (separated a third of the time), the response is chaotic,
+    // and no two differently stepped runs stay close for half a second.
+    let at_speed = |f: &Fmu, w: f64| {
+        assert_eq!(f.set_real(vr("input_speed"), w), OK);
+        assert_eq!(f.set_real(vr("input_torque"), 300.0), OK);
+    };
     for speed in [None, Some(2000.0)] {
         let f = Fmu::new("budget");
         if let Some(w) = speed {
-            assert_eq!(f.set_real(vr("input_speed"), w), OK);
+            at_speed(&f, w);
         }
         f.init();
         let (_, saved) = f.get_state();
@@ -588,7 +597,7 @@ fn a_step_beyond_the_work_budget_ends_in_discard_at_the_time_reached() {
         // An independent run to the same time in 1 ms steps.
         let g = Fmu::new("reference");
         if let Some(w) = speed {
-            assert_eq!(g.set_real(vr("input_speed"), w), OK);
+            at_speed(&g, w);
         }
         g.init();
         let mut t = 0.0;
