@@ -498,10 +498,7 @@ impl Instance {
     fn set_input(&mut self, k: usize, x: f64, v: &Variable) -> Result<(), String> {
         let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
         if !(lo..=hi).contains(&x) {
-            return Err(format!(
-                "{} = {x} {} is out of range: allowed {lo} to {hi} {}",
-                v.name, v.unit, v.unit
-            ));
+            return Err(crate::params::out_of_range(&v.name, x, v.unit, lo, hi));
         }
         self.s.inputs[k] = x;
         Ok(())

@@ -89,7 +89,7 @@ pub enum ParamError {
         expected: &'static str,
         got: String,
     },
-    #[error("parameter `{name}` = {value} {unit} is out of range: allowed {min} to {max} {unit}")]
+    #[error("parameter {}", out_of_range(&format!("`{name}`"), *value, unit, *min, *max))]
     OutOfRange {
         name: &'static str,
         value: f64,
@@ -103,6 +103,17 @@ pub enum ParamError {
         value: String,
         options: String,
     },
+}
+
+/// "`name` = value unit is out of range: allowed min to max unit", the one
+/// form of every range message (parameters and the FMU's inputs); the
+/// dimensionless unit "1" is not printed.
+pub fn out_of_range(name: &str, value: f64, unit: &str, min: f64, max: f64) -> String {
+    let unit = match unit {
+        "" | "1" => String::new(),
+        u => format!(" {u}"),
+    };
+    format!("{name} = {value}{unit} is out of range: allowed {min} to {max}{unit}")
 }
 
 /// Conversion between a typed field and a [`Value`].
@@ -539,6 +550,22 @@ mod tests {
             .set_by_name("gear.face_width", Value::Real(f64::NAN))
             .unwrap_err();
         assert!(e.to_string().contains("NaN"));
+    }
+
+    #[test]
+    fn dimensionless_values_print_without_the_unit_1() {
+        let mut p = Params::default();
+        let e = p
+            .set_by_name("mesh.damping_ratio", Value::Real(-1.0))
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "parameter `mesh.damping_ratio` = -1 is out of range: allowed 0 to 1"
+        );
+        assert_eq!(
+            out_of_range("input_speed", 1e9, "rad/s", 0.0, 2000.0),
+            "input_speed = 1000000000 rad/s is out of range: allowed 0 to 2000 rad/s"
+        );
     }
 
     #[test]
