@@ -364,12 +364,13 @@ fn fast_speed_ramp_through_the_resonances() {
 /// After fmi2Discard, only the FMI functions that the stepFailed state allows
 /// pass; doStep is refused; fmi2Terminated is false; and the instance comes
 /// back through fmi2SetFMUstate as well as through fmi2Reset.
-#[test]
-fn after_discard_the_state_machine_and_recovery() {
-    let f = Fmu::new("discard");
+/// Initialises `f` undamped and drives it at a natural frequency until a step
+/// diverges. Returns the status of that step, its start time, its size and
+/// a state saved right after initialisation.
+fn drive_into_discard(f: &Fmu) -> (c_int, f64, f64, *mut c_void) {
     assert_eq!(
         init_with(
-            &f,
+            f,
             &[("mesh.damping_ratio", 0.0), ("bearing.damping_ratio", 0.0)],
             &[]
         ),
@@ -391,6 +392,13 @@ fn after_discard_the_state_machine_and_recovery() {
         t += h;
         assert!(t < 0.1, "no divergence");
     };
+    (st, t, h, saved)
+}
+
+#[test]
+fn after_discard_the_state_machine_and_recovery() {
+    let f = Fmu::new("discard");
+    let (st, t, h, saved) = drive_into_discard(&f);
     assert_eq!(st, DISCARD, "{}", f.env.dump());
     assert_eq!(f.last_successful_time(), (OK, t));
     assert_eq!(f.terminated(), (OK, 0));
@@ -1065,4 +1073,268 @@ fn after_fatal_only_free_instance_works() {
         "calls let through after fmi2Fatal: {passed:?}"
     );
     f.free();
+}
+
+// ---------------------------------------------------------------------------
+// Status queries, resources and messages (issue 16)
+// ---------------------------------------------------------------------------
+
+/// Every status function with every kind (and one that is no kind): the
+/// status it returned, the value written (integers as i64, the time as
+/// its bits, a string as 1 when one was written) and the messages logged.
+fn status_queries(f: &Fmu) -> Vec<(String, c_int, i64, Vec<String>)> {
+    let mut out = Vec::new();
+    for kind in [
+        DO_STEP_STATUS,
+        PENDING_STATUS,
+        LAST_SUCCESSFUL_TIME,
+        TERMINATED,
+        7,
+    ] {
+        for function in ["Status", "Real", "Integer", "Boolean", "String"] {
+            let mark = f.env.len();
+            let (mut i, mut x, mut s): (c_int, f64, *const std::ffi::c_char) =
+                (-7, f64::NAN, std::ptr::null());
+            let st = unsafe {
+                match function {
+                    "Status" => api::fmi2GetStatus(f.c, kind, &mut i),
+                    "Real" => api::fmi2GetRealStatus(f.c, kind, &mut x),
+                    "Integer" => api::fmi2GetIntegerStatus(f.c, kind, &mut i),
+                    "Boolean" => api::fmi2GetBooleanStatus(f.c, kind, &mut i),
+                    _ => api::fmi2GetStringStatus(f.c, kind, &mut s),
+                }
+            };
+            let value = match function {
+                "Real" => x.to_bits() as i64,
+                "String" => i64::from(!s.is_null()),
+                _ => i64::from(i),
+            };
+            let messages = f.env.since(mark);
+            for (status, category, _) in &messages {
+                assert_eq!(
+                    (*status, category.as_str()),
+                    (st, "logStatusDiscard"),
+                    "{function} {kind}"
+                );
+            }
+            out.push((
+                format!(
+                    "fmi2Get{}Status({kind})",
+                    if function == "Status" { "" } else { function }
+                ),
+                st,
+                value,
+                messages.into_iter().map(|(_, _, m)| m).collect(),
+            ));
+        }
+    }
+    out
+}
+
+/// What status queries answer in a state: the queries that return fmi2OK
+/// (with their values), and that every other one is fmi2Discard with a
+/// message naming the function and the kind.
+fn answered(f: &Fmu) -> Vec<(String, i64)> {
+    let mut ok = Vec::new();
+    for (what, st, value, messages) in status_queries(f) {
+        match st {
+            OK => {
+                assert!(messages.is_empty(), "{what}: {messages:?}");
+                ok.push((what, value));
+            }
+            DISCARD => {
+                assert_eq!(messages.len(), 1, "{what}: {messages:?}");
+                let name = what.split('(').next().unwrap();
+                assert!(messages[0].starts_with(name), "{what}: {}", messages[0]);
+            }
+            other => panic!("{what} returned {other}: {messages:?}"),
+        }
+    }
+    ok
+}
+
+/// FMI 2.0.2, 2.1.3: "for co-simulation, fmi2Discard is returned also if the
+/// slave is not able to return the required status information". After a
+/// normal step the FMU answers fmi2DoStepStatus (fmi2OK: it steps
+/// synchronously), fmi2LastSuccessfulTime and fmi2Terminated, and every
+/// other query is fmi2Discard with a message; the instance goes on stepping.
+#[test]
+fn status_queries_after_a_normal_step_answer_or_discard_and_the_instance_goes_on() {
+    let f = Fmu::new("status");
+    f.init();
+    assert_eq!(f.step(0.0, 1e-4), OK, "{}", f.env.dump());
+    let ok = answered(&f);
+    assert_eq!(
+        ok,
+        vec![
+            ("fmi2GetStatus(0)".to_string(), i64::from(OK)),
+            ("fmi2GetRealStatus(2)".to_string(), 1e-4f64.to_bits() as i64),
+            ("fmi2GetBooleanStatus(3)".to_string(), 0),
+        ]
+    );
+    let mark = f.env.len();
+    let mut s: *const std::ffi::c_char = std::ptr::null();
+    assert_eq!(
+        unsafe { api::fmi2GetStringStatus(f.c, PENDING_STATUS, &mut s) },
+        DISCARD
+    );
+    let message = &f.env.since(mark)[0].2;
+    assert!(
+        message.contains("fmi2PendingStatus") && message.contains("synchronously"),
+        "{message}"
+    );
+    // Nothing of it moved the instance out of stepComplete.
+    assert_eq!(f.step(1e-4, 1e-4), OK, "{}", f.env.dump());
+    assert_eq!(f.last_successful_time(), (OK, 2e-4));
+    // A NULL value pointer is an error of the master, as for any function.
+    let mark = f.env.len();
+    assert_eq!(
+        unsafe { api::fmi2GetStatus(f.c, DO_STEP_STATUS, std::ptr::null_mut()) },
+        ERROR
+    );
+    assert!(f.env.since(mark)[0].2.contains("NULL value pointer"));
+    // After fmi2Terminate the step status is no longer kept.
+    assert_eq!(f.reset(), OK);
+    f.init();
+    assert_eq!(f.step(0.0, 1e-4), OK);
+    assert_eq!(f.terminate(), OK);
+    assert_eq!(
+        answered(&f),
+        vec![
+            ("fmi2GetRealStatus(2)".to_string(), 1e-4f64.to_bits() as i64),
+            ("fmi2GetBooleanStatus(3)".to_string(), 1),
+        ]
+    );
+}
+
+/// After a discarded step: fmi2DoStepStatus is fmi2Discard, the last
+/// successful time the step's start, fmi2Terminated false, every other
+/// query fmi2Discard with a message; the instance stays in stepFailed, from
+/// where a saved state brings it back to stepping.
+#[test]
+fn status_queries_after_a_discard_answer_and_leave_the_instance_recoverable() {
+    let f = Fmu::new("status-discard");
+    let (st, t, _, saved) = drive_into_discard(&f);
+    assert_eq!(st, DISCARD, "{}", f.env.dump());
+    assert_eq!(
+        answered(&f),
+        vec![
+            ("fmi2GetStatus(0)".to_string(), i64::from(DISCARD)),
+            ("fmi2GetRealStatus(2)".to_string(), t.to_bits() as i64),
+            ("fmi2GetBooleanStatus(3)".to_string(), 0),
+        ]
+    );
+    // Still stepFailed: the queries did not turn it into Error.
+    assert_eq!(answered(&f).len(), 3);
+    assert_eq!(
+        unsafe { api::fmi2SetFMUstate(f.c, saved) },
+        OK,
+        "{}",
+        f.env.dump()
+    );
+    assert_eq!(f.step(0.0, 1e-4), OK, "{}", f.env.dump());
+}
+
+/// fmi2Instantiate without resources, or with resources of another build,
+/// returns NULL with a message naming the cause; with the 4-planet FMU's
+/// resources (and its GUID) the instance has 4 planets.
+#[test]
+fn instantiate_checks_the_resources() {
+    let instantiate = |guid_of: usize, res: Option<&std::ffi::CStr>| {
+        let env = Env::new();
+        let cb = callbacks(&env);
+        let g = std::ffi::CString::new(guid(guid_of)).unwrap();
+        let c = unsafe {
+            api::fmi2Instantiate(
+                c"resources".as_ptr(),
+                CO_SIMULATION,
+                g.as_ptr(),
+                res.map_or(std::ptr::null(), |r| r.as_ptr()),
+                &*cb,
+                0,
+                0,
+            )
+        };
+        (c, env.since(0))
+    };
+    let refused = |guid_of: usize, res: Option<&std::ffi::CStr>| {
+        let (c, log) = instantiate(guid_of, res);
+        assert!(c.is_null(), "an instance was made: {log:?}");
+        assert_eq!(log.len(), 1, "{log:?}");
+        assert_eq!(log[0].0, ERROR);
+        log[0].2.clone()
+    };
+    let m = refused(3, None);
+    assert!(
+        m.contains("fmuResourceLocation is NULL") && m.contains("build.txt"),
+        "{m}"
+    );
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("resources-check-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let uri = std::ffi::CString::new(format!("file://{}", dir.display())).unwrap();
+    let m = refused(3, Some(&uri));
+    assert!(
+        m.contains(&format!("cannot read {}/build.txt", dir.display())) && m.contains("missing"),
+        "{m}"
+    );
+    let file = dir.join(planetary_gearbox::fmi::RESOURCES_FILE);
+    let text = planetary_gearbox::fmi::resources_text(3);
+    std::fs::write(
+        &file,
+        text.replace(&guid(3), "{0badc0de-0000-0000-0000-000000000000}"),
+    )
+    .unwrap();
+    let m = refused(3, Some(&uri));
+    assert!(
+        m.contains("written for GUID {0badc0de-0000-0000-0000-000000000000}")
+            && m.contains(&guid(3))
+            && m.contains("another build"),
+        "{m}"
+    );
+    std::fs::write(&file, "3\n").unwrap();
+    let m = refused(3, Some(&uri));
+    assert!(m.contains("no `planet.count = ...` line"), "{m}");
+    // The 4-planet FMU's resources with the 3-planet model description.
+    let m = refused(3, Some(&resources_uri(4)));
+    assert!(m.contains("GUID") && m.contains("does not match"), "{m}");
+    let (c, log) = instantiate(4, Some(&resources_uri(4)));
+    assert!(!c.is_null(), "{log:?}");
+    let mut n = 0;
+    let count = [vr_in(4, "planet.count")];
+    unsafe {
+        assert_eq!(api::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(api::fmi2EnterInitializationMode(c), OK);
+        assert_eq!(api::fmi2GetInteger(c, count.as_ptr(), 1, &mut n), OK);
+        api::fmi2FreeInstance(c);
+    }
+    assert_eq!(n, 4);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn vr_in(planets: usize, name: &str) -> u32 {
+    variables(planets)
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap()
+        .value_reference
+}
+
+/// Range messages print a dimensionless value without the unit "1".
+#[test]
+fn range_messages_print_no_unit_1() {
+    let f = Fmu::new("messages");
+    let mark = f.env.len();
+    assert_eq!(f.set_real(vr("mesh.damping_ratio"), -1.0), ERROR);
+    assert_eq!(
+        f.env.since(mark)[0].2,
+        "fmi2SetReal: parameter `mesh.damping_ratio` = -1 is out of range: allowed 0 to 1"
+    );
+    let f = Fmu::new("messages-input");
+    let mark = f.env.len();
+    assert_eq!(f.set_real(vr("input_speed"), -5.0), ERROR);
+    assert_eq!(
+        f.env.since(mark)[0].2,
+        "fmi2SetReal: input_speed = -5 rad/s is out of range: allowed 0 to 2000 rad/s"
+    );
 }

@@ -23,7 +23,12 @@
 //! * every fmi2GetReal that returns fmi2OK yields finite values, inputs read
 //!   back what was set, and after every successful fmi2DoStep all outputs are
 //!   finite; fmi2GetRealStatus(fmi2LastSuccessfulTime) is exactly the model's
-//!   time, in particular right after an fmi2Discard.
+//!   time, in particular right after an fmi2Discard; status queries the FMU
+//!   cannot answer return fmi2Discard with a message and leave the state as
+//!   it was, fmi2DoStepStatus is fmi2OK in stepComplete and fmi2Discard in
+//!   stepFailed;
+//! * fmi2Instantiate returns NULL with a message for every bad argument,
+//!   missing, unreadable and foreign resources included.
 //!
 //! `cargo test --release --test fmi_fuzz` runs the bounded fuzz (200 cases ×
 //! 3 instances × 30 calls, shrinking on failure). The long run, which counts
@@ -253,6 +258,21 @@ enum Blob {
     Garbage(usize),
 }
 
+/// A resources folder of "another build": the file names another GUID.
+fn foreign_resources() -> CString {
+    static URI: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
+    URI.get_or_init(|| {
+        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("fmu-resources-{}-foreign", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let text = planetary_gearbox::fmi::resources_text(3)
+            .replace(&guid(3), "{00000000-0000-0000-0000-000000000000}");
+        std::fs::write(dir.join(planetary_gearbox::fmi::RESOURCES_FILE), text).unwrap();
+        CString::new(format!("file://{}", dir.display())).unwrap()
+    })
+    .clone()
+}
+
 #[derive(Debug, Clone, Copy)]
 enum BadInst {
     NullCallbacks,
@@ -262,13 +282,24 @@ enum BadInst {
     WrongType(i32),
     WrongGuid,
     NullGuid,
+    /// fmuResourceLocation NULL, a folder without the resources file, not a
+    /// file: URI, a malformed escape, resources of another build (another
+    /// GUID), resources of the 4-planet FMU with the 3-planet GUID.
+    Resources(u8),
+}
+
+/// The five status functions (fmi2GetStatus, fmi2Get{Real,Integer,Boolean,String}Status).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum StatusFn {
+    Status,
+    Real,
+    Integer,
+    Boolean,
+    String,
 }
 
 #[derive(Debug, Clone, Copy)]
 enum Unsupported {
-    GetIntegerStatus,
-    GetStringStatus,
-    GetStatus,
     CancelStep,
     DirectionalDerivative,
     InputDerivatives,
@@ -296,8 +327,8 @@ enum Op {
     StateSize(Ref, bool),
     Serialize(Ref, Buf),
     Deserialize(Blob, bool),
-    RealStatus(c_int, bool),
-    BooleanStatus(c_int, bool),
+    /// A status query: function, kind, NULL value pointer.
+    Status(StatusFn, c_int, bool),
     Unsupported(Unsupported),
     NullInstance(u8),
     Platform,
@@ -487,14 +518,12 @@ fn bad_inst() -> impl Strategy<Value = BadInst> {
         prop_oneof![Just(0), Just(2), Just(-1)].prop_map(BadInst::WrongType),
         Just(BadInst::WrongGuid),
         Just(BadInst::NullGuid),
+        (0u8..6).prop_map(BadInst::Resources),
     ]
 }
 
 fn unsupported() -> impl Strategy<Value = Unsupported> {
     prop_oneof![
-        Just(Unsupported::GetIntegerStatus),
-        Just(Unsupported::GetStringStatus),
-        Just(Unsupported::GetStatus),
         Just(Unsupported::CancelStep),
         Just(Unsupported::DirectionalDerivative),
         Just(Unsupported::InputDerivatives),
@@ -525,9 +554,12 @@ fn op() -> impl Strategy<Value = Op> {
             .prop_map(|(r, b)| Op::Serialize(r, b)),
         2 => (blob(), prop::bool::weighted(0.1)).prop_map(|(b, n)| Op::Deserialize(b, n)),
         2 => (prop_oneof![4 => Just(2), 1 => Just(0), 1 => Just(1), 1 => Just(3), 1 => Just(-1), 1 => Just(99)], prop::bool::weighted(0.1))
-            .prop_map(|(k, n)| Op::RealStatus(k, n)),
+            .prop_map(|(k, n)| Op::Status(StatusFn::Real, k, n)),
         1 => (prop_oneof![4 => Just(3), 1 => Just(0), 1 => Just(2), 1 => Just(7)], prop::bool::weighted(0.1))
-            .prop_map(|(k, n)| Op::BooleanStatus(k, n)),
+            .prop_map(|(k, n)| Op::Status(StatusFn::Boolean, k, n)),
+        2 => (prop_oneof![Just(StatusFn::Status), Just(StatusFn::Integer), Just(StatusFn::String)],
+              prop_oneof![3 => Just(0), 2 => Just(1), 1 => Just(2), 1 => Just(3), 1 => Just(-1), 1 => Just(5)], prop::bool::weighted(0.1))
+            .prop_map(|(f, k, n)| Op::Status(f, k, n)),
         1 => unsupported().prop_map(Op::Unsupported),
         1 => (0u8..40).prop_map(Op::NullInstance),
         1 => Just(Op::Platform),
@@ -930,12 +962,18 @@ impl Worker {
 
     fn instantiate(&mut self, logging_on: bool, resource: u8) -> R {
         let g = CString::new(guid(3)).unwrap();
-        let res: Option<CString> = match resource {
-            0 => None,
-            1 => Some(CString::new("file:///nonexistent/dir").unwrap()),
-            2 => Some(CString::new("garbage%zz%").unwrap()),
-            _ => Some(CString::new("file:///tmp").unwrap()),
-        };
+        // The resources folder, spelled as masters spell it.
+        let uri = resources_uri(3).into_string().unwrap();
+        let path = uri.strip_prefix("file://").unwrap();
+        let res: Option<CString> = Some(
+            CString::new(match resource {
+                0 => uri.clone(),
+                1 => format!("file://localhost{path}"),
+                2 => format!("file:{path}"),
+                _ => format!("{uri}/"),
+            })
+            .unwrap(),
+        );
         let mark = self.env.len();
         let (name, cb) = (self.name.as_ptr(), &*self.cb as *const CallbackFunctions);
         let c = self.timed("fmi2Instantiate", || unsafe {
@@ -978,6 +1016,19 @@ impl Worker {
             step_finished: None,
             component_environment: &*self.env as *const Env as *mut c_void,
         };
+        let good = resources_uri(3);
+        let foreign = foreign_resources();
+        let res = match bad {
+            BadInst::Resources(0) => None,
+            BadInst::Resources(1) => Some(CString::new("file:///nonexistent/dir").unwrap()),
+            BadInst::Resources(2) => Some(CString::new("garbage%zz%").unwrap()),
+            BadInst::Resources(3) => {
+                Some(CString::new(format!("{}%zz", good.to_str().unwrap())).unwrap())
+            }
+            BadInst::Resources(4) => Some(foreign),
+            BadInst::Resources(_) => Some(resources_uri(4)),
+            _ => Some(good),
+        };
         let mark = self.env.len();
         let (name, cb) = (self.name.as_ptr(), &*self.cb as *const CallbackFunctions);
         let (n, t, gp, f): (
@@ -993,9 +1044,11 @@ impl Worker {
             BadInst::WrongType(k) => (name, k, g.as_ptr(), cb),
             BadInst::WrongGuid => (name, CO_SIMULATION, wrong_guid.as_ptr(), cb),
             BadInst::NullGuid => (name, CO_SIMULATION, std::ptr::null(), cb),
+            BadInst::Resources(_) => (name, CO_SIMULATION, g.as_ptr(), cb),
         };
+        let rp = res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr());
         let c = self.timed("fmi2Instantiate(bad)", || unsafe {
-            api::fmi2Instantiate(n, t, gp, std::ptr::null(), f, 0, 0)
+            api::fmi2Instantiate(n, t, gp, rp, f, 0, 0)
         })?;
         self.trace
             .push(format!("fmi2Instantiate({bad:?}) -> {c:p}"));
@@ -1732,49 +1785,74 @@ impl Worker {
             }
             Op::Serialize(r, buf) => self.serialize(*r, *buf, &what),
             Op::Deserialize(b, null_state) => self.deserialize(*b, *null_state, &what, mark),
-            Op::RealStatus(kind, null) => {
-                let mut x = f64::NAN;
-                let p: *mut f64 = if *null { std::ptr::null_mut() } else { &mut x };
-                let st = self.timed(&what, || unsafe { api::fmi2GetRealStatus(c, *kind, p) })?;
+            Op::Status(f, kind, null) => {
+                let (mut x, mut i, mut t): (f64, c_int, *const c_char) =
+                    (f64::NAN, -7, std::ptr::null());
+                let (null, kind) = (*null, *kind);
+                let st = self.timed(&what, || unsafe {
+                    let pi: *mut c_int = if null { std::ptr::null_mut() } else { &mut i };
+                    match f {
+                        StatusFn::Status => api::fmi2GetStatus(c, kind, pi),
+                        StatusFn::Real => {
+                            let p: *mut f64 = if null { std::ptr::null_mut() } else { &mut x };
+                            api::fmi2GetRealStatus(c, kind, p)
+                        }
+                        StatusFn::Integer => api::fmi2GetIntegerStatus(c, kind, pi),
+                        StatusFn::Boolean => api::fmi2GetBooleanStatus(c, kind, pi),
+                        StatusFn::String => {
+                            let p: *mut *const c_char =
+                                if null { std::ptr::null_mut() } else { &mut t };
+                            api::fmi2GetStringStatus(c, kind, p)
+                        }
+                    }
+                })?;
                 if !self.allowed_in(STATUS) {
                     return self.check(&what, mark, st, self.refused());
                 }
-                let valid = *kind == LAST_SUCCESSFUL_TIME && !*null;
-                self.check(&what, mark, st, if valid { &[OK] } else { &[ERROR] })?;
-                if st == OK && x != self.m.time {
-                    return Err(self.fail(format!(
+                // What the FMU answers: fmi2DoStepStatus (OK in stepComplete,
+                // Discard in stepFailed: it steps synchronously),
+                // fmi2LastSuccessfulTime, fmi2Terminated; every other kind,
+                // fmi2PendingStatus included, is fmi2Discard with a message and
+                // leaves the state as it was; a NULL value pointer is an error.
+                let was = self.m.phase;
+                let answered = match (f, kind) {
+                    (StatusFn::Status, DO_STEP_STATUS) => was != Terminated,
+                    (StatusFn::Real, LAST_SUCCESSFUL_TIME) | (StatusFn::Boolean, TERMINATED) => {
+                        true
+                    }
+                    _ => false,
+                };
+                let expected: &[c_int] = if null {
+                    &[ERROR]
+                } else if answered {
+                    &[OK]
+                } else {
+                    &[DISCARD]
+                };
+                self.check(&what, mark, st, expected)?;
+                if st != OK {
+                    return Ok(());
+                }
+                match f {
+                    StatusFn::Real if x != self.m.time => Err(self.fail(format!(
                         "fmi2LastSuccessfulTime = {x}, the model says {}",
                         self.m.time
-                    )));
+                    ))),
+                    StatusFn::Boolean if i != (was == Terminated) as c_int => {
+                        Err(self.fail(format!("fmi2Terminated = {i} in phase {was:?}")))
+                    }
+                    StatusFn::Status if i != if was == StepFailed { DISCARD } else { OK } => {
+                        Err(self.fail(format!("fmi2DoStepStatus = {i} in phase {was:?}")))
+                    }
+                    _ => Ok(()),
                 }
-                Ok(())
-            }
-            Op::BooleanStatus(kind, null) => {
-                let mut x: c_int = -7;
-                let p: *mut c_int = if *null { std::ptr::null_mut() } else { &mut x };
-                let st = self.timed(&what, || unsafe { api::fmi2GetBooleanStatus(c, *kind, p) })?;
-                if !self.allowed_in(STATUS) {
-                    return self.check(&what, mark, st, self.refused());
-                }
-                let valid = *kind == TERMINATED && !*null;
-                let was = self.m.phase;
-                self.check(&what, mark, st, if valid { &[OK] } else { &[ERROR] })?;
-                if st == OK && x != (was == Terminated) as c_int {
-                    return Err(self.fail(format!("fmi2Terminated = {x} in phase {was:?}")));
-                }
-                Ok(())
             }
             Op::Unsupported(u) => {
-                let mut i: c_int = 0;
                 let mut d = [0.0f64; 2];
-                let mut s: *const c_char = std::ptr::null();
                 let vr = [0u32];
                 let order = [1 as c_int];
                 let st = self.timed(&what, || unsafe {
                     match u {
-                        Unsupported::GetIntegerStatus => api::fmi2GetIntegerStatus(c, 0, &mut i),
-                        Unsupported::GetStringStatus => api::fmi2GetStringStatus(c, 0, &mut s),
-                        Unsupported::GetStatus => api::fmi2GetStatus(c, 0, &mut i),
                         Unsupported::CancelStep => api::fmi2CancelStep(c),
                         Unsupported::DirectionalDerivative => api::fmi2GetDirectionalDerivative(
                             c,

@@ -6,7 +6,7 @@
 //! the library's variable table, refreshes the committed copy in
 //! `modelDescription/` for the default planet count, and zips
 //! `modelDescription.xml`, `binaries/linux64/PlanetaryGearbox.so`,
-//! `resources/planet_count`, `documentation/index.html` (+ its figure) and
+//! `resources/build.txt` (planet count and GUID, checked at instantiation), `documentation/index.html` (+ its figure) and
 //! `model.png`. Each planet count is its own FMU (default 3:
 //! `target/fmu/PlanetaryGearbox.fmu`, else `PlanetaryGearbox_N<n>.fmu`).
 
@@ -18,7 +18,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use planetary_gearbox::fmi::{model_description_xml, MODEL_IDENTIFIER};
+use planetary_gearbox::fmi::{
+    model_description_xml, resources_text, MODEL_IDENTIFIER, RESOURCES_FILE,
+};
 
 struct Options {
     planets: usize,
@@ -96,8 +98,8 @@ fn package(opts: &Options) -> Result<PathBuf, String> {
     let so = std::fs::read(&lib).map_err(|e| e.to_string())?;
     add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &so)?;
     add(
-        "resources/planet_count",
-        format!("{}\n", opts.planets).as_bytes(),
+        &format!("resources/{RESOURCES_FILE}"),
+        resources_text(opts.planets).as_bytes(),
     )?;
     add(
         "documentation/index.html",

@@ -35,6 +35,8 @@ pub const DISCARD: c_int = 2;
 pub const ERROR: c_int = 3;
 pub const FATAL: c_int = 4;
 pub const CO_SIMULATION: c_int = 1;
+pub const DO_STEP_STATUS: c_int = 0;
+pub const PENDING_STATUS: c_int = 1;
 pub const LAST_SUCCESSFUL_TIME: c_int = 2;
 pub const TERMINATED: c_int = 3;
 
@@ -127,6 +129,28 @@ pub fn logger() -> VariadicLogger {
     unsafe { std::mem::transmute::<Fixed, VariadicLogger>(f) }
 }
 
+/// A `file:` URI of a resources folder for the `planets`-planet FMU, as
+/// fmu_build packs it (written once per process under cargo's target/tmp).
+pub fn resources_uri(planets: usize) -> CString {
+    static DIRS: Mutex<Vec<(usize, CString)>> = Mutex::new(Vec::new());
+    let mut dirs = DIRS.lock().unwrap();
+    if let Some((_, uri)) = dirs.iter().find(|(n, _)| *n == planets) {
+        return uri.clone();
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("fmu-resources-{}-{planets}", std::process::id()))
+        .join("resources");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join(planetary_gearbox::fmi::RESOURCES_FILE),
+        planetary_gearbox::fmi::resources_text(planets),
+    )
+    .unwrap();
+    let uri = CString::new(format!("file://{}", dir.display())).unwrap();
+    dirs.push((planets, uri.clone()));
+    uri
+}
+
 /// Callback functions with our logger and `env` as componentEnvironment.
 pub fn callbacks(env: &Env) -> Box<CallbackFunctions> {
     Box::new(CallbackFunctions {
@@ -151,18 +175,19 @@ pub struct Fmu {
 unsafe impl Send for Fmu {}
 
 impl Fmu {
-    /// Instantiates the 3-planet FMU (no resources: planet count 3).
+    /// Instantiates the 3-planet FMU (with its resources folder).
     pub fn new(name: &str) -> Fmu {
         let env = Env::new();
         let cb = callbacks(&env);
         let name = CString::new(name).unwrap();
         let g = CString::new(guid(3)).unwrap();
+        let res = resources_uri(3);
         let c = unsafe {
             c_api::fmi2Instantiate(
                 name.as_ptr(),
                 CO_SIMULATION,
                 g.as_ptr(),
-                std::ptr::null(),
+                res.as_ptr(),
                 &*cb,
                 0,
                 0,

@@ -22,6 +22,9 @@
  *            without a simulation; fmi2DoStep on it must return (Error or
  *            Fatal) without leaking; reports what the library printed.
  *
+ * The environment variable FMU_RESOURCES gives the fmuResourceLocation (the
+ * file: URI of an extracted FMU's resources folder; valgrind.sh sets it).
+ *
  * The logger is a real variadic C function (vsnprintf of the format). The
  * driver also checks that the library writes nothing to stdout or stderr:
  * both are redirected to a temporary file around every FMU call batch.
@@ -185,7 +188,7 @@ static fmi2Component make(struct api *a, const char *name, struct env *env,
     memset(cb, 0, sizeof *cb);
     cb->logger = logger;
     cb->componentEnvironment = env;
-    fmi2Component c = a->instantiate(name, 1, GUID, NULL, cb, 0, 0);
+    fmi2Component c = a->instantiate(name, 1, GUID, getenv("FMU_RESOURCES"), cb, 0, 0);
     CHECK(c != NULL, "fmi2Instantiate(%s) returned NULL: %s", name, env->last);
     return c;
 }

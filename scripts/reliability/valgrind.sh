@@ -56,6 +56,11 @@ if [ $((last - first + 1)) -ne "$count" ]; then
   echo "outputs are not contiguous value references"; exit 2
 fi
 args=("$lib" "$guid" "$(vr_of input_torque)" "$(vr_of input_speed)" "$first" "$last")
+# The resources folder of the packaged FMU (fmi2Instantiate checks it).
+rm -rf "$out/fmu" && mkdir -p "$out/fmu"
+python3 -c 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])' \
+  "$root/target/fmu/PlanetaryGearbox.fmu" "$out/fmu"
+export FMU_RESOURCES="file://$out/fmu/resources"
 
 status=0
 summary() { # tool mode log driver-output

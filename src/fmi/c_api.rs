@@ -8,7 +8,8 @@ use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{AssertUnwindSafe, PanicHookInfo};
 use std::sync::Once;
 
-use super::instance::{mask, Instance, Snapshot, Status};
+use super::instance::{mask, Instance, Phase, Snapshot, Status};
+use super::resources::planets_from_resources;
 
 pub type Fmi2Component = *mut c_void;
 pub type Fmi2Status = c_int;
@@ -195,42 +196,6 @@ unsafe fn c_str(p: *const c_char) -> Option<String> {
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
 
-/// The planet count of this FMU, from `resources/planet_count` (3 without it).
-fn planet_count(resource_location: Option<String>) -> usize {
-    let Some(uri) = resource_location else {
-        return 3;
-    };
-    let path = uri
-        .strip_prefix("file://localhost")
-        .or_else(|| uri.strip_prefix("file://"))
-        .or_else(|| uri.strip_prefix("file:"))
-        .unwrap_or(&uri);
-    let path = percent_decode(path);
-    std::fs::read_to_string(std::path::Path::new(&path).join("planet_count"))
-        .ok()
-        .and_then(|s| s.trim().parse().ok())
-        .filter(|n| (1..=12).contains(n))
-        .unwrap_or(3)
-}
-
-fn percent_decode(s: &str) -> String {
-    let bytes = s.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%' && i + 2 < bytes.len() {
-            if let Ok(b) = u8::from_str_radix(&s[i + 1..i + 3], 16) {
-                out.push(b);
-                i += 3;
-                continue;
-            }
-        }
-        out.push(bytes[i]);
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
@@ -269,10 +234,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
             master.call(Status::Error, "logStatusError", &format!("fmi2Instantiate: fmuType = {fmu_type}: this FMU supports co-simulation (1) only"));
             return std::ptr::null_mut();
         }
-        let planets = planet_count(c_str(resource_location));
-        let guid = c_str(guid).unwrap_or_default();
-        let log = Box::new(move |s: Status, c: &str, m: &str| master.call(s, c, m));
-        match Instance::new(&name, &guid, planets, log) {
+        let made =
+            planets_from_resources(c_str(resource_location).as_deref()).and_then(|planets| {
+                let guid = c_str(guid).unwrap_or_default();
+                let log = Box::new(move |s: Status, c: &str, m: &str| master.call(s, c, m));
+                Instance::new(&name, &guid, planets, log)
+            });
+        match made {
             Ok(mut inst) => {
                 if logging_on != 0 {
                     inst.set_debug_logging(true, &[]);
@@ -769,17 +737,97 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     unsafe { unsupported(c, "fmi2CancelStep (asynchronous stepping)") }
 }
 
+// fmi2StatusKind.
+const DO_STEP_STATUS: c_int = 0;
+const PENDING_STATUS: c_int = 1;
+const LAST_SUCCESSFUL_TIME: c_int = 2;
+const TERMINATED: c_int = 3;
+
+fn kind_name(kind: c_int) -> String {
+    match kind {
+        DO_STEP_STATUS => "fmi2DoStepStatus".into(),
+        PENDING_STATUS => "fmi2PendingStatus".into(),
+        LAST_SUCCESSFUL_TIME => "fmi2LastSuccessfulTime".into(),
+        TERMINATED => "fmi2Terminated".into(),
+        k => format!("status kind {k} (not an fmi2StatusKind)"),
+    }
+}
+
+/// A status query (FMI 2.0, 4.2.3): in the states that allow it, writes the
+/// answer and returns fmi2OK, or, for a kind this FMU cannot answer through
+/// this function, logs why and returns fmi2Discard ("fmi2Discard is returned
+/// also if the slave is not able to return the required status
+/// information"), leaving the instance's state as it was. A NULL value
+/// pointer is an error of the master (fmi2Error).
+unsafe fn status_query<T>(
+    c: Fmi2Component,
+    function: &str,
+    kind: c_int,
+    value: *mut T,
+    answer: impl FnOnce(&Instance) -> Result<T, String>,
+) -> Fmi2Status {
+    unsafe {
+        guarded(c, function, mask::STATUS, |comp| {
+            if value.is_null() {
+                comp.inst.log(
+                    Status::Error,
+                    &format!("{function}({}): NULL value pointer", kind_name(kind)),
+                );
+                return Status::Error;
+            }
+            match answer(&comp.inst) {
+                Ok(v) => {
+                    *value = v;
+                    Status::Ok
+                }
+                Err(why) => {
+                    comp.inst.log(
+                        Status::Discard,
+                        &format!("{function}({}): {why}", kind_name(kind)),
+                    );
+                    Status::Discard
+                }
+            }
+        })
+    }
+}
+
+/// The answer for a kind that belongs to another status function.
+fn asked_elsewhere<T>(kind: c_int) -> Result<T, String> {
+    Err(match kind {
+        DO_STEP_STATUS => "not available here; fmi2GetStatus answers it".into(),
+        PENDING_STATUS => {
+            "not available here; fmi2GetStringStatus answers it (no step is ever pending)".into()
+        }
+        LAST_SUCCESSFUL_TIME => "not available here; fmi2GetRealStatus answers it".into(),
+        TERMINATED => "not available here; fmi2GetBooleanStatus answers it".into(),
+        _ => "this FMU has no such status".into(),
+    })
+}
+
+/// fmi2DoStepStatus: this FMU steps synchronously (never fmi2Pending), so
+/// the answer is the outcome of the last fmi2DoStep as the state records
+/// it: fmi2OK in stepComplete (also before the first step), fmi2Discard in
+/// stepFailed; after fmi2Terminate it is not kept (fmi2Discard).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(
     c: Fmi2Component,
-    _kind: c_int,
-    _value: *mut c_int,
+    kind: c_int,
+    value: *mut c_int,
 ) -> Fmi2Status {
-    unsafe { unsupported(c, "fmi2GetStatus (asynchronous stepping)") }
+    unsafe {
+        status_query(c, "fmi2GetStatus", kind, value, |inst| match kind {
+            DO_STEP_STATUS => match inst.phase() {
+                Phase::StepComplete => Ok(to_c(Status::Ok)),
+                Phase::StepFailed => Ok(to_c(Status::Discard)),
+                _ => Err(
+                    "the FMU has been terminated; the status of its last step is not kept".into(),
+                ),
+            },
+            _ => asked_elsewhere(kind),
+        })
+    }
 }
-
-const LAST_SUCCESSFUL_TIME: c_int = 2;
-const TERMINATED: c_int = 3;
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -788,24 +836,25 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut f64,
 ) -> Fmi2Status {
     unsafe {
-        guarded(c, "fmi2GetRealStatus", mask::STATUS, |comp| {
-            if kind != LAST_SUCCESSFUL_TIME || value.is_null() {
-                comp.inst.log(Status::Error, &format!("fmi2GetRealStatus: status kind {kind} is not fmi2LastSuccessfulTime or the value pointer is NULL"));
-                return Status::Error;
-            }
-            *value = comp.inst.last_successful_time();
-            Status::Ok
+        status_query(c, "fmi2GetRealStatus", kind, value, |inst| match kind {
+            LAST_SUCCESSFUL_TIME => Ok(inst.last_successful_time()),
+            _ => asked_elsewhere(kind),
         })
     }
 }
 
+/// FMI 2.0 defines no integer status; every kind is answered with fmi2Discard.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: Fmi2Component,
-    _kind: c_int,
-    _value: *mut c_int,
+    kind: c_int,
+    value: *mut c_int,
 ) -> Fmi2Status {
-    unsafe { unsupported(c, "fmi2GetIntegerStatus") }
+    unsafe {
+        status_query(c, "fmi2GetIntegerStatus", kind, value, |_| {
+            asked_elsewhere(kind)
+        })
+    }
 }
 
 #[no_mangle]
@@ -815,24 +864,32 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut c_int,
 ) -> Fmi2Status {
     unsafe {
-        guarded(c, "fmi2GetBooleanStatus", mask::STATUS, |comp| {
-            if kind != TERMINATED || value.is_null() {
-                comp.inst.log(Status::Error, &format!("fmi2GetBooleanStatus: status kind {kind} is not fmi2Terminated or the value pointer is NULL"));
-                return Status::Error;
-            }
-            *value = c_int::from(comp.inst.terminated());
-            Status::Ok
+        status_query(c, "fmi2GetBooleanStatus", kind, value, |inst| match kind {
+            TERMINATED => Ok(c_int::from(inst.terminated())),
+            _ => asked_elsewhere(kind),
         })
     }
 }
 
+/// fmi2PendingStatus describes a running asynchronous step; this FMU has
+/// none, so it is answered with fmi2Discard and a message.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: Fmi2Component,
-    _kind: c_int,
-    _value: *mut *const c_char,
+    kind: c_int,
+    value: *mut *const c_char,
 ) -> Fmi2Status {
-    unsafe { unsupported(c, "fmi2GetStringStatus") }
+    unsafe {
+        status_query(c, "fmi2GetStringStatus", kind, value, |_| {
+            match kind {
+            PENDING_STATUS => Err(
+                "no step is pending: this FMU steps synchronously (fmi2DoStep never returns fmi2Pending)"
+                    .into(),
+            ),
+            _ => asked_elsewhere(kind),
+        }
+        })
+    }
 }
 
 #[cfg(test)]

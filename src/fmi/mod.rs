@@ -5,10 +5,12 @@
 pub mod c_api;
 mod instance;
 mod model_description;
+mod resources;
 mod variables;
 
 pub use instance::{mask, Instance, Logger, Phase, Snapshot, Status};
 pub use model_description::{guid, model_description_xml, LOG_CATEGORIES, MODEL_IDENTIFIER};
+pub use resources::{planets_from_resources, resources_text, RESOURCES_FILE};
 pub use variables::{
     variables, Role, Source, VarType, Variable, CHARACTERISTIC, INDICATORS, INPUTS,
 };
