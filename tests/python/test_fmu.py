@@ -24,6 +24,7 @@ import itertools
 import json
 import math
 import pathlib
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -43,7 +44,10 @@ from fmpy.fmi2 import (  # noqa: E402
     fmi2CallbackFreeMemoryTYPE,
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
+    fmi2DoStepStatus,
     fmi2LastSuccessfulTime,
+    fmi2PendingStatus,
+    fmi2Terminated,
 )
 from fmpy.logging import addLoggerProxy  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
@@ -55,6 +59,7 @@ MODEL_IDENTIFIER = "PlanetaryGearbox"
 
 TOL = 1e-6
 STEP = 1e-4
+FMI_DISCARD = 2
 FMI_ERROR = 3
 RPM = 2.0 * math.pi / 60.0
 
@@ -565,6 +570,11 @@ ERROR_CASES = {
         False,
         ["gear.module", "1", "range"],
     ),
+    "out-of-range dimensionless parameter": (
+        lambda g: g.fmu.setReal([g.model.vr["mesh.damping_ratio"]], [-1.0]),
+        False,
+        ["`mesh.damping_ratio` = -1 is out of range: allowed 0 to 1"],
+    ),
     "fixed parameter after initialisation": (
         lambda g: g.fmu.setReal([g.model.vr["gear.face_width"]], [0.03]),
         True,
@@ -614,6 +624,65 @@ def test_error_with_message(model, case):
         g.init()
         g.run(grid(0.0, 0.001, STEP), ["sun.vy"])
     g.free()
+
+
+def test_dimensionless_range_message_has_no_unit_1(model):
+    g = Gearbox(model)
+    with pytest.raises(FMICallException):
+        g.fmu.setReal([g.model.vr["mesh.damping_ratio"]], [-1.0])
+    assert g.errors()[-1][2] == "fmi2SetReal: parameter `mesh.damping_ratio` = -1 is out of range: allowed 0 to 1"
+    g.free()
+
+
+def test_status_queries_answer_or_discard_and_keep_the_instance(model):
+    """FMI 2.0.2, 2.1.3: a co-simulation slave returns fmi2Discard when it cannot
+    return the status information asked for; asking must not end the instance."""
+    g = Gearbox(model).init()
+    g.run(grid(0.0, 0.0002, STEP), ["sun.vy"])
+    assert g.fmu.getStatus(fmi2DoStepStatus) == 0  # fmi2OK: the (synchronous) step completed
+    assert g.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(0.0002, rel=1e-12)
+    assert g.fmu.getBooleanStatus(fmi2Terminated) is False
+    unanswerable = [
+        (g.fmu.getStringStatus, fmi2PendingStatus, "synchronously"),
+        (g.fmu.getStatus, fmi2PendingStatus, "fmi2GetStringStatus"),
+        (g.fmu.getIntegerStatus, fmi2DoStepStatus, "fmi2GetStatus"),
+        (g.fmu.getRealStatus, fmi2Terminated, "fmi2GetBooleanStatus"),
+        (g.fmu.getBooleanStatus, fmi2LastSuccessfulTime, "fmi2GetRealStatus"),
+    ]
+    for call, kind, word in unanswerable:
+        n = len(g.log)
+        with pytest.raises(FMICallException) as e:
+            call(kind)
+        assert e.value.status == FMI_DISCARD
+        (status, category, message), = g.log[n:]
+        assert (status, category) == (FMI_DISCARD, "logStatusDiscard")
+        assert word in message, message
+    # Still stepping, no error.
+    g.run(grid(0.0002, 0.0002, STEP), ["sun.vy"])
+    assert not g.errors()
+    g.free()
+
+
+@pytest.mark.parametrize("case", ["missing", "another build"])
+def test_instantiate_without_its_resources_fails_with_message(model, tmp_path, case):
+    copy = tmp_path / "fmu"
+    shutil.copytree(model.unzipdir, copy)
+    build = copy / "resources" / "build.txt"
+    if case == "missing":
+        shutil.rmtree(copy / "resources")
+    else:
+        build.write_text(build.read_text().replace(model.md.guid, "{00000000-0000-0000-0000-000000000000}"))
+    name = f"gearbox{next(_NAMES)}"
+    fmu = FMU2Slave(guid=model.md.guid, unzipDirectory=str(copy), modelIdentifier=MODEL_IDENTIFIER,
+                    instanceName=name)
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        fmu.instantiate(callbacks=_CALLBACKS)
+    fmu.freeLibrary()
+    messages = [m for s, _, m in _LOGS.get(name, []) if s == FMI_ERROR]
+    assert len(messages) == 1, messages
+    report(f"instantiate: resources {case}", message=repr(messages[0]))
+    assert "build.txt" in messages[0]
+    assert ("missing" if case == "missing" else "another build") in messages[0], messages[0]
 
 
 def test_instantiate_with_wrong_guid_fails_with_message(model):
