@@ -20,6 +20,10 @@ The exit path is selectable, since that is where the abort was seen:
   --free none       nothing freed: the process exits with live instances
   --order gearbox-first|gearbox-last   which FMU is freed first
   --only gearbox|python|all            which FMUs take part
+  --exit normal|os  leave through the interpreter's exit (default), or through
+                    os._exit(0) after flushing, which skips the exit handlers
+                    (the workaround for pythonfmu's use-after-free at exit, see
+                    scripts/reliability/README.md)
 
 Prints "chain: N steps, ... results written" and, last, "chain: exit" just
 before the interpreter exits; the results go to --out (CSV).
@@ -31,6 +35,7 @@ Usage: python scripts/reliability/chain.py --gearbox FMU --motor FMU --load FMU
 import argparse
 import ctypes
 import math
+import os
 import sys
 import tempfile
 
@@ -92,6 +97,7 @@ def main():
     ap.add_argument("--free", choices=["fmpy", "instance", "none"], default="fmpy")
     ap.add_argument("--order", choices=["gearbox-first", "gearbox-last"], default="gearbox-last")
     ap.add_argument("--only", choices=["all", "gearbox", "python"], default="all")
+    ap.add_argument("--exit", choices=["normal", "os"], default="normal")
     ap.add_argument("--out", default=None)
     ap.add_argument("--tmp", default=None, help="where the FMUs are extracted (default: the system's temp dir)")
     a = ap.parse_args()
@@ -162,6 +168,9 @@ def main():
     for s in slaves:
         s.free(a.free)
     print("chain: exit", flush=True)
+    if a.exit == "os":
+        sys.stderr.flush()
+        os._exit(0)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,9 @@
 # ($OUT/PlanetaryGearbox-asan.fmu); the chain runs RUNS times (default 20).
 # Reports go to $OUT/asan.<pid>. Knobs: RUNS, STEPS, FREE, ORDER, ONLY, OUT
 # (target/reliability/chain), LIBASAN (path of libasan.so).
-# Prints one summary line; exit status 1 on any report or abnormal exit.
+# First a control: a double free in the same setting must be reported. Prints
+# the control's line and one summary line; exit status 1 on any report or
+# abnormal exit.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 cd "$root"
@@ -43,8 +45,16 @@ with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED
         data = open(lib, "rb").read() if item.filename.endswith("/PlanetaryGearbox.so") else zin.read(item)
         zout.writestr(item, data)
 EOF
-nm -D "$lib" | grep -q ' U __asan_' || { echo "the library is not instrumented"; exit 2; }
+[ "$(nm -D "$lib" | grep -c ' U __asan_')" -gt 0 ] || { echo "the library is not instrumented"; exit 2; }
 
+# Control: with the preload, a double free in the same interpreter must be reported.
+control="$(LD_PRELOAD="$libasan" PYTHONMALLOC=malloc ASAN_OPTIONS=detect_leaks=0 "$python" -c '
+import ctypes; libc = ctypes.CDLL(None); libc.malloc.restype = ctypes.c_void_p
+p = libc.malloc(16); libc.free(ctypes.c_void_p(p)); libc.free(ctypes.c_void_p(p))' 2>&1 || true)"
+case "$control" in
+  *"AddressSanitizer: attempting double-free"*) echo "control: ASan reports a double free in this setting" ;;
+  *) echo "control failed: ASan did not report a double free (is $libasan preloadable?)"; exit 2 ;;
+esac
 rm -f "$out"/asan.*
 aborts=0 other=0
 start=$(date +%s)

@@ -8,7 +8,7 @@
 # (DcMotor.so, LoadMachine.so: libpythonfmu-export), else "other" (the
 # Python interpreter, ctypes/libffi, numpy, the loader).
 #
-# Knobs: STEPS, FREE, ORDER, ONLY (as chain_repeat.sh), GEARBOX_FMU, OUT
+# Knobs: STEPS, FREE, ORDER, ONLY, EXIT (as chain_repeat.sh), GEARBOX_FMU, OUT
 # (target/reliability/chain). Log: $OUT/memcheck-chain.log. Prints one summary
 # line; exit status 1 if any error or lost block reaches the gearbox library.
 set -euo pipefail
@@ -28,7 +28,7 @@ set +e
 PYTHONMALLOC=malloc valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect \
   --errors-for-leak-kinds=definite,indirect --num-callers=50 --error-limit=no --log-file="$log" \
   "$python" scripts/reliability/chain.py --gearbox "$gearbox" --motor "$out/DcMotor.fmu" \
-  --load "$out/LoadMachine.fmu" --steps "$STEPS" --free "$FREE" --order "$ORDER" --only "$ONLY" \
+  --load "$out/LoadMachine.fmu" --steps "$STEPS" --free "$FREE" --order "$ORDER" --only "$ONLY" --exit "${EXIT:-normal}" \
   --tmp "$tmp" >"$out/memcheck-chain.out" 2>&1
 rc=$?
 set -e

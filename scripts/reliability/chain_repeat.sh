@@ -9,7 +9,8 @@
 #
 # Knobs (environment): RUNS (200), STEPS (200 steps of 1e-4 s), FREE (fmpy |
 # instance | none: how the FMUs are freed before exit), ORDER (gearbox-last |
-# gearbox-first), ONLY (all | gearbox | python), GEARBOX_FMU (default: built
+# gearbox-first), ONLY (all | gearbox | python), EXIT (normal | os: os._exit
+# after flushing), GEARBOX_FMU (default: built
 # by fmu_build into target/fmu), OUT (target/reliability/chain).
 #
 # Prints one summary line: "chain ...: RUNS runs, A aborts, S other signals,
@@ -31,7 +32,7 @@ for i in $(seq 1 "$RUNS"); do
   set +e
   "$python" -X faulthandler scripts/reliability/chain.py --gearbox "$gearbox" \
     --motor "$out/DcMotor.fmu" --load "$out/LoadMachine.fmu" --steps "$STEPS" \
-    --free "$FREE" --order "$ORDER" --only "$ONLY" --out "$tmp/chain.csv" --tmp "$tmp" \
+    --free "$FREE" --order "$ORDER" --only "$ONLY" --exit "${EXIT:-normal}" --out "$tmp/chain.csv" --tmp "$tmp" \
     >"$tmp/stdout" 2>"$tmp/stderr"
   rc=$?
   set -e
