@@ -10,7 +10,8 @@
 # Knobs (environment): RUNS (200), STEPS (200 steps of 1e-4 s), FREE (fmpy |
 # instance | none: how the FMUs are freed before exit), ORDER (gearbox-last |
 # gearbox-first), ONLY (all | gearbox | python), EXIT (normal | os: os._exit
-# after flushing), GEARBOX_FMU (default: built
+# after flushing), SHIM (1: preload chain/no_pythonfmu_finalize.c, the control
+# experiment that removes pythonfmu's use-after-free at exit), GEARBOX_FMU (default: built
 # by fmu_build into target/fmu), OUT (target/reliability/chain).
 #
 # Prints one summary line: "chain ...: RUNS runs, A aborts, S other signals,
@@ -25,12 +26,17 @@ python="$("$root/scripts/reliability/chain_fmus.sh" "$out")"
 gearbox="${GEARBOX_FMU:-$root/target/fmu/PlanetaryGearbox.fmu}"
 [ -f "$gearbox" ] || cargo run --release -q -p fmu_build >/dev/null
 
+preload=""
+if [ "${SHIM:-0}" = 1 ]; then
+  gcc -shared -fPIC -O2 -o "$out/no_pythonfmu_finalize.so" scripts/reliability/chain/no_pythonfmu_finalize.c
+  preload="$out/no_pythonfmu_finalize.so"
+fi
 aborts=0 signals=0 errors=0 incomplete=0
 start=$(date +%s)
 for i in $(seq 1 "$RUNS"); do
   tmp="$(mktemp -d)"
   set +e
-  "$python" -X faulthandler scripts/reliability/chain.py --gearbox "$gearbox" \
+  LD_PRELOAD="$preload" "$python" -X faulthandler scripts/reliability/chain.py --gearbox "$gearbox" \
     --motor "$out/DcMotor.fmu" --load "$out/LoadMachine.fmu" --steps "$STEPS" \
     --free "$FREE" --order "$ORDER" --only "$ONLY" --exit "${EXIT:-normal}" --out "$tmp/chain.csv" --tmp "$tmp" \
     >"$tmp/stdout" 2>"$tmp/stderr"
@@ -54,5 +60,5 @@ for i in $(seq 1 "$RUNS"); do
   rm -rf "$tmp"
 done
 bad=$((aborts + signals + errors + incomplete))
-echo "chain (free $FREE, order $ORDER, only $ONLY, $STEPS steps): $RUNS runs, $aborts aborts, $signals other signals, $errors error exits, $incomplete incomplete; $(( $(date +%s) - start )) s; logs in $out"
+echo "chain (free $FREE, order $ORDER, only $ONLY, exit ${EXIT:-normal}${preload:+, shim}, $STEPS steps): $RUNS runs, $aborts aborts, $signals other signals, $errors error exits, $incomplete incomplete; $(( $(date +%s) - start )) s; logs in $out"
 [ $bad -eq 0 ]
