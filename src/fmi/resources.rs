@@ -37,7 +37,7 @@ pub fn planets_from_resources(location: Option<&str>) -> Result<usize, String> {
     let dir = path_of_uri(uri)
         .ok_or_else(|| format!("{what} = \"{uri}\" is not a file: URI of a local folder"))?;
     let file = dir.join(RESOURCES_FILE);
-    let text = std::fs::read_to_string(&file).map_err(|e| {
+    let text = read_small(&file).map_err(|e| {
         format!(
             "fmi2Instantiate: cannot read {} ({e}): the FMU's resources are missing or incomplete (fmuResourceLocation = \"{uri}\")",
             file.display()
@@ -73,6 +73,27 @@ pub fn planets_from_resources(location: Option<&str>) -> Result<usize, String> {
         )));
     }
     Ok(planets)
+}
+
+/// A small text file, read with plain open and read calls: `fs::read_to_string`
+/// asks for the file's size first, through std's statx probe, whose cached
+/// answer (a relaxed atomic shared by all threads) helgrind reports as a race
+/// between instances made on two threads at once.
+fn read_small(path: &std::path::Path) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut file = std::fs::File::open(path)?;
+    let (mut text, mut buf) = (Vec::new(), [0u8; 1024]);
+    loop {
+        let n = file.read(&mut buf)?;
+        if n == 0 {
+            break;
+        }
+        text.extend_from_slice(&buf[..n]);
+        if text.len() > 64 * 1024 {
+            return Err(std::io::Error::other("larger than 64 KiB"));
+        }
+    }
+    String::from_utf8(text).map_err(|_| std::io::Error::other("not UTF-8 text"))
 }
 
 /// The local path of a `file:` URI (`file:///p`, `file://localhost/p`,
