@@ -1340,9 +1340,9 @@ fn range_messages_print_no_unit_1() {
     );
     let f = Fmu::new("messages-input");
     let mark = f.env.len();
-    assert_eq!(f.set_real(vr("input_speed"), -5.0), ERROR);
+    assert_eq!(f.set_real(vr("input_speed"), 2500.0), ERROR);
     assert_eq!(
         f.env.since(mark)[0].2,
-        "fmi2SetReal: input_speed = -5 rad/s is out of range: allowed 0 to 2000 rad/s"
+        "fmi2SetReal: input_speed = 2500 rad/s is out of range: allowed -2000 to 2000 rad/s"
     );
 }

@@ -167,7 +167,8 @@ fn steady_running_transmits_the_torque_by_the_ratio_in_both_senses() {
 }
 
 /// Sensor RMS and output-speed fluctuation (RMS about the mean, relative)
-/// over 0.2 s of steady running, and the sensor's mean.
+/// over 0.2 s of steady running, and the sensor's mean (both runs over the
+/// same carrier angles).
 fn vibration(out: &[Vec<f64>]) -> (f64, f64, f64) {
     let sensor = rms_about_mean(&out[0]);
     let speed = rms_about_mean(&out[1]) / mean(&out[1]).abs();
@@ -178,26 +179,16 @@ fn vibration(out: &[Vec<f64>]) -> (f64, f64, f64) {
 fn compare_with_a_start_there(mut sim: Simulation, end: f64, rpm: f64, torque: f64, what: &str) {
     let names = ["sensor.acceleration", "output_speed"];
     let p = at(rpm, torque);
-    let reached = vibration(&sample(
-        &mut sim,
-        &p,
-        end + 0.2,
-        rpm * RPM,
-        torque,
-        20e3,
-        &names,
-    ));
+    // 0.2 s to let the manoeuvre's transient die out, then 0.2 s compared.
+    let settle = |sim: &mut Simulation| sample(sim, &p, end + 0.2, rpm * RPM, torque, 1e3, &names);
+    let measure = |sim: &mut Simulation| {
+        vibration(&sample(sim, &p, end + 0.4, rpm * RPM, torque, 20e3, &names))
+    };
+    settle(&mut sim);
+    let reached = measure(&mut sim);
     let mut direct = Simulation::new(&p).unwrap();
-    sample(&mut direct, &p, end, rpm * RPM, torque, 1e3, &names);
-    let started = vibration(&sample(
-        &mut direct,
-        &p,
-        end + 0.2,
-        rpm * RPM,
-        torque,
-        20e3,
-        &names,
-    ));
+    settle(&mut direct);
+    let started = measure(&mut direct);
     assert!(
         (reached.0 / started.0 - 1.0).abs() < 0.05,
         "{what}: sensor RMS {} against {} started there",
@@ -302,21 +293,33 @@ fn ten_thousand_rpm_in_communication_steps_of_a_tenth_of_a_millisecond() {
 }
 
 #[test]
-fn without_torque_the_meshes_rattle_and_at_the_paper_load_they_never_separate() {
+fn without_torque_a_speed_fluctuation_rattles_the_meshes_and_at_the_paper_load_they_never_separate()
+{
+    // Idle rattle: no torque holds the flanks together, and the inertia
+    // torques of a fluctuating speed (±5 % at 25 Hz, as an engine's firing
+    // order gives) throw the planets across their backlash. At constant
+    // speed and no torque nothing does (no drag in the model): they float.
     let names = ["mesh.sun_planet[1].contact", "mesh.ring_planet[1].contact"];
-    let separated = |torque: f64| {
+    let separated = |torque: f64, fluctuation: f64| {
         let p = at(1000.0, torque);
         let mut sim = Simulation::new(&p).unwrap();
-        sample(&mut sim, &p, 0.1, 1000.0 * RPM, torque, 1e3, &names);
-        let out = sample(&mut sim, &p, 0.4, 1000.0 * RPM, torque, 20e3, &names);
-        let all: Vec<f64> = out.into_iter().flatten().collect();
+        let mut all = Vec::new();
+        for k in 1..=300 {
+            let t = 1e-3 * f64::from(k);
+            let phase = 2.0 * std::f64::consts::PI * 25.0 * t;
+            let speed = 1000.0 * RPM * (1.0 + fluctuation * phase.sin());
+            let out = sample(&mut sim, &p, t, speed, torque, 20e3, &names);
+            if t > 0.1 {
+                all.extend(out.into_iter().flatten());
+            }
+        }
         all.iter().filter(|&&c| c == 0.0).count() as f64 / all.len() as f64
     };
-    let idle = separated(0.0);
-    println!("fraction of time a mesh of planet 1 is separated: {idle:.3} at 0 N.m");
+    let idle = separated(0.0, 0.05);
+    println!("fraction of time a mesh of planet 1 is separated at 0 N.m, 1000 rpm ± 5 % at 25 Hz: {idle:.3}");
     assert!(
         idle > 0.0 && idle < 1.0,
         "separated fraction at zero torque {idle}"
     );
-    assert_eq!(separated(30.0), 0.0, "a mesh separated at 30 N.m");
+    assert_eq!(separated(30.0, 0.0), 0.0, "a mesh separated at 30 N.m");
 }
