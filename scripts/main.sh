@@ -8,6 +8,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${1:-$root/out}"
 cd "$root"
 python="$("$root/scripts/venv.sh")"
+"$root/scripts/cross.sh"
 cargo build --release --workspace
 cargo run --release -q -p fmu_build
 mkdir -p "$out"

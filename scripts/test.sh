@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Runs every test of the project: formatting, lints, the Rust tests and the
-# Python tests (in a virtual environment this script creates).
+# Python tests (in a virtual environment this script creates), after
+# installing what the FMU's Windows and macOS builds need (scripts/cross.sh).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 python="$("$root/scripts/venv.sh")"
+"$root/scripts/cross.sh"
 echo "== cargo fmt --check"
 cargo fmt --all --check
 echo "== cargo clippy"

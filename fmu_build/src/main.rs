@@ -1,13 +1,16 @@
 //! Packages the gearbox library into an FMI 2.0 co-simulation FMU:
-//! `cargo run --release -p fmu_build [-- --planets N] [--out FILE] [--host-linker]`.
+//! `cargo run --release -p fmu_build [-- --planets N] [--out FILE] [--host-linker]
+//! [--platforms linux64,win64,darwin64]`.
 //!
-//! Builds the shared library (release; linked by zig for a glibc 2.17 floor
-//! and no libgcc_s, see [`library`]), generates `modelDescription.xml` from
-//! the library's variable table, refreshes the committed copy in
-//! `modelDescription/` for the default planet count, and zips
-//! `modelDescription.xml`, `binaries/linux64/PlanetaryGearbox.so`,
+//! Builds the shared library for each platform (release; see [`library`]:
+//! linux64 linked by zig for a glibc 2.17 floor and no libgcc_s, win64 by
+//! mingw-w64, darwin64 a universal x86-64 + arm64 dylib linked by zig),
+//! generates `modelDescription.xml` from the library's variable table,
+//! refreshes the committed copy in `modelDescription/` for the default planet
+//! count, and zips `modelDescription.xml`, `binaries/linux64/PlanetaryGearbox.so`,
+//! `binaries/win64/PlanetaryGearbox.dll`, `binaries/darwin64/PlanetaryGearbox.dylib`,
 //! `resources/planet_count`, `documentation/index.html` (+ its figure) and
-//! `model.png`. Each planet count is its own FMU (default 3:
+//! `model.png`. Every planet count gets the same binaries. Each planet count is its own FMU (default 3:
 //! `target/fmu/PlanetaryGearbox.fmu`, else `PlanetaryGearbox_N<n>.fmu`).
 
 mod documentation;
@@ -24,6 +27,9 @@ struct Options {
     planets: usize,
     out: Option<PathBuf>,
     host_linker: bool,
+    /// `--platforms`: these and only these (an error if one cannot be built);
+    /// by default every platform whose toolchain is here.
+    platforms: Option<Vec<String>>,
 }
 
 fn parse_args() -> Result<Options, String> {
@@ -31,6 +37,7 @@ fn parse_args() -> Result<Options, String> {
         planets: 3,
         out: None,
         host_linker: false,
+        platforms: None,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -45,9 +52,20 @@ fn parse_args() -> Result<Options, String> {
             }
             "--out" => opts.out = Some(args.next().ok_or("--out needs a file name")?.into()),
             "--host-linker" => opts.host_linker = true,
+            "--platforms" => {
+                let v = args.next().ok_or("--platforms needs a list")?;
+                let list: Vec<String> = v.split(',').map(|p| p.trim().to_string()).collect();
+                if let Some(bad) = list.iter().find(|p| !library::PLATFORMS.contains(&p.as_str())) {
+                    return Err(format!(
+                        "--platforms: unknown platform `{bad}` (known: {})",
+                        library::PLATFORMS.join(", ")
+                    ));
+                }
+                opts.platforms = Some(list);
+            }
             "--help" | "-h" => {
                 return Err(
-                    "usage: fmu_build [--planets N (1 to 12, default 3)] [--out FILE.fmu] [--host-linker]".into(),
+                    "usage: fmu_build [--planets N (1 to 12, default 3)] [--out FILE.fmu] [--host-linker] [--platforms linux64,win64,darwin64]".into(),
                 )
             }
             other => return Err(format!("unknown argument `{other}`")),
@@ -65,7 +83,7 @@ fn workspace_root() -> PathBuf {
 
 fn package(opts: &Options) -> Result<PathBuf, String> {
     let root = workspace_root();
-    let lib = library::build(&root, opts.host_linker)?;
+    let binaries = library::build(&root, opts.host_linker, opts.platforms.as_deref())?;
     let xml = model_description_xml(opts.planets);
     if opts.planets == 3 {
         let dir = root.join("modelDescription");
@@ -93,8 +111,9 @@ fn package(opts: &Options) -> Result<PathBuf, String> {
         zip.write_all(data).map_err(|e| e.to_string())
     };
     add("modelDescription.xml", xml.as_bytes())?;
-    let so = std::fs::read(&lib).map_err(|e| e.to_string())?;
-    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &so)?;
+    for binary in &binaries {
+        add(&binary.zip_path, &binary.bytes)?;
+    }
     add(
         "resources/planet_count",
         format!("{}\n", opts.planets).as_bytes(),
