@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs what the FMU's cross-platform builds and tests need, when missing
 # (reruns only check): the Rust targets of the Windows and macOS libraries
-# (rustup), mingw-w64's C compiler (the Windows linker and the test master's
-# compiler) and wine64 (runs the Windows test master), from Debian's
-# packages. Zig, the macOS and Linux linker, comes with .venv (scripts/venv.sh).
+# (rustup) and, from Debian's packages, mingw-w64's C compiler (the Windows
+# linker and the test master's compiler), LLVM's lld (ld64.lld, the macOS
+# linker) and wine64 (runs the Windows test master). Zig (the Linux linker,
+# and the macOS libSystem stub) comes with .venv (scripts/venv.sh).
 set -euo pipefail
 targets=(x86_64-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin)
 if command -v rustup >/dev/null; then
@@ -18,6 +19,7 @@ else
 fi
 packages=()
 command -v x86_64-w64-mingw32-gcc >/dev/null || packages+=(gcc-mingw-w64-x86-64-win32)
+compgen -c ld64.lld | grep -q . || packages+=(lld-16)
 command -v wine64 >/dev/null || [ -x /usr/lib/wine/wine64 ] || packages+=(wine64)
 if [ "${#packages[@]}" -gt 0 ]; then
   sudo=()

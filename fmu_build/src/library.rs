@@ -9,13 +9,18 @@
 //!   `x86_64-w64-mingw32-gcc` (or `FMU_MINGW_CC`); Rust links libgcc's
 //!   unwinder statically, so the DLL imports system DLLs only.
 //! - `darwin64`: `x86_64-apple-darwin` (macOS 10.12 and later) and
-//!   `aarch64-apple-darwin` (macOS 11 and later) linked by `zig cc` against
-//!   zig's libSystem stubs, merged into one universal (fat) Mach-O, which is
-//!   what FMI 2.0 tools on Apple silicon load from `binaries/darwin64`.
+//!   `aarch64-apple-darwin` (macOS 11 and later) linked by LLVM's `ld64.lld`
+//!   against zig's libSystem stub (a text-based `.tbd`, its arm64e entries
+//!   read as arm64: lld 16 reads neither arm64e.x1 nor arm64e as arm64),
+//!   merged into one universal (fat) Mach-O, which is what FMI 2.0 tools on
+//!   Apple silicon load from `binaries/darwin64`. Not zig's own linker: it
+//!   accepts `-exported_symbols_list` but ignores it, and the dylib would
+//!   export some 2600 internal Rust symbols beside the fmi2 functions.
+//!   lld signs the arm64 slice ad hoc, as macOS requires.
 //!
 //! Zig comes from the `ziglang` package of PyPI (in the project's `.venv`,
 //! which `scripts/venv.sh` makes) or from `FMU_ZIG` (a `zig` executable); the
-//! Rust targets and mingw-w64 from `scripts/cross.sh`. A platform whose
+//! Rust targets, mingw-w64 and lld from `scripts/cross.sh`. A platform whose
 //! toolchain is missing is left out of the FMU with a message, unless it was
 //! asked for by name (`--platforms`), which makes it an error.
 
@@ -30,12 +35,12 @@ const LINUX: &str = "x86_64-unknown-linux-gnu";
 const GLIBC_FLOOR: &str = "2.17";
 /// The Rust target of the `binaries/win64` DLL.
 const WINDOWS: &str = "x86_64-pc-windows-gnu";
-/// The Rust targets of the universal `binaries/darwin64` dylib, with zig's
-/// target (the minimum macOS version: Rust's own for each architecture).
-const DARWIN: [(&str, &str); 2] = [
-    ("x86_64-apple-darwin", "x86_64-macos.10.12"),
-    ("aarch64-apple-darwin", "aarch64-macos.11.0"),
-];
+/// The Rust targets of the universal `binaries/darwin64` dylib (the minimum
+/// macOS version is Rust's own for each: 10.12 and 11.0).
+const DARWIN: [&str; 2] = ["x86_64-apple-darwin", "aarch64-apple-darwin"];
+
+/// The SDK version written into the macOS slices (`-platform_version`).
+const DARWIN_SDK: &str = "11.0";
 
 /// The platforms an FMU can carry, in the order of `binaries/`.
 pub const PLATFORMS: [&str; 3] = ["linux64", "win64", "darwin64"];
@@ -65,6 +70,128 @@ fn find_zig(root: &Path) -> Option<Vec<String>> {
 fn find_mingw() -> Option<String> {
     let cc = std::env::var("FMU_MINGW_CC").unwrap_or_else(|_| "x86_64-w64-mingw32-gcc".into());
     answers(std::slice::from_ref(&cc), "--version").then_some(cc)
+}
+
+/// LLVM's Mach-O linker: `FMU_LD64_LLD`, else `ld64.lld` or a versioned
+/// `ld64.lld-NN` (Debian's lld-NN packages) on the PATH.
+fn find_ld64_lld() -> Option<String> {
+    if let Ok(ld) = std::env::var("FMU_LD64_LLD") {
+        return answers(std::slice::from_ref(&ld), "--version").then_some(ld);
+    }
+    std::iter::once("ld64.lld".to_string())
+        .chain((14..=21).rev().map(|v| format!("ld64.lld-{v}")))
+        .find(|ld| answers(std::slice::from_ref(ld), "--version"))
+}
+
+/// Writes zig's libSystem stub, made readable for lld, into `dir` and
+/// returns `dir`: the library directory of the macOS links.
+fn darwin_libsystem(zig: &[String], dir: &Path) -> Result<PathBuf, String> {
+    let env = Command::new(&zig[0])
+        .args(&zig[1..])
+        .arg("env")
+        .output()
+        .map_err(|e| format!("zig env: {e}"))?;
+    let env = String::from_utf8_lossy(&env.stdout);
+    // `.zig_exe = "/…/zig",` (zig 0.14 and later) or `"zig_exe": "/…/zig",`.
+    let exe = env
+        .lines()
+        .find(|l| l.contains("zig_exe"))
+        .and_then(|l| l.split('"').rev().nth(1))
+        .ok_or("zig env names no zig_exe")?;
+    let tbd = Path::new(exe)
+        .parent()
+        .ok_or("zig_exe without a directory")?
+        .join("lib/libc/darwin/libSystem.tbd");
+    let text = std::fs::read_to_string(&tbd).map_err(|e| format!("{}: {e}", tbd.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    std::fs::write(dir.join("libSystem.tbd"), tbd_for_lld(&text)).map_err(|e| e.to_string())?;
+    Ok(dir.to_path_buf())
+}
+
+/// Rewrites the target lists (`[ x86_64-macos, arm64e-macos, … ]`) of a
+/// text-based stub for lld: arm64e becomes arm64 (what the arm64 slice
+/// links against; the symbols are the same), arm64e.x1 goes.
+fn tbd_for_lld(text: &str) -> String {
+    let is_target = |t: &str| {
+        t.rsplit_once('-').is_some_and(|(arch, os)| {
+            (os == "macos" || os == "maccatalyst")
+                && !arch.is_empty()
+                && arch
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.')
+        })
+    };
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(open) = rest.find('[') {
+        out.push_str(&rest[..open]);
+        let Some(len) = rest[open..].find(']') else {
+            break;
+        };
+        let list = &rest[open + 1..open + len];
+        let tokens: Vec<&str> = list
+            .split(',')
+            .map(str::trim)
+            .filter(|t| !t.is_empty())
+            .collect();
+        if !tokens.is_empty() && tokens.iter().all(|t| is_target(t)) {
+            let mut kept: Vec<String> = Vec::new();
+            for t in tokens.iter().filter(|t| !t.contains(".x1-")) {
+                let t = t.replace("arm64e-", "arm64-");
+                if !kept.contains(&t) {
+                    kept.push(t);
+                }
+            }
+            out.push_str(&format!("[ {} ]", kept.join(", ")));
+        } else {
+            out.push_str(&rest[open..=open + len]);
+        }
+        rest = &rest[open + len + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Writes the macOS linker wrapper: rustc calls it like `cc`, it calls
+/// `ld64.lld` with the same link (the `-Wl,` options unpacked, the minimum
+/// version as `-platform_version`, libc and libm being libSystem), naming
+/// the dylib `@rpath/<modelIdentifier>.dylib` rather than its build path.
+fn write_darwin_linker(
+    dir: &Path,
+    triple: &str,
+    ld: &str,
+    libdir: &Path,
+) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    let script = format!(
+        r#"#!/bin/sh
+# Written by fmu_build: ld64.lld as the linker of the FMU's {triple} library,
+# called by rustc as if it were cc.
+set -f
+n=$#
+for a in "$@"; do
+  case "$a" in
+    -Wl,*) old="$IFS"; IFS=,; for w in ${{a#-Wl,}}; do set -- "$@" "$w"; done; IFS="$old" ;;
+    -mmacosx-version-min=*) set -- "$@" -platform_version macos "${{a#-mmacosx-version-min=}}" {DARWIN_SDK} ;;
+    -dynamiclib) set -- "$@" -dylib ;;
+    -nodefaultlibs|-lc|-lm) ;;
+    *) set -- "$@" "$a" ;;
+  esac
+done
+shift "$n"
+exec '{ld}' -L '{libdir}' -install_name '@rpath/{MODEL_IDENTIFIER}.dylib' "$@"
+"#,
+        libdir = libdir.display()
+    );
+    let path = dir.join(format!("ld64-{triple}"));
+    std::fs::write(&path, script).map_err(|e| e.to_string())?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755))
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(path)
 }
 
 fn answers(cmd: &[String], arg: &str) -> bool {
@@ -176,20 +303,28 @@ pub fn build(
         cross = true;
     };
 
-    let linux_lib = match (&zig, asked("linux64")) {
-        (_, false) => None,
-        (Some(zig), true) => {
+    // The Linux library's linker also links the host's build scripts, and it
+    // is set whenever zig is here, whichever platforms are built: building a
+    // subset then does not relink the build scripts and so rebuild every
+    // target's dependencies for the next full build.
+    let zig_linker = match &zig {
+        Some(zig) => {
             let mut command = zig.clone();
             command.extend([
                 "cc".into(),
                 "-target".into(),
                 format!("x86_64-linux-gnu.{GLIBC_FLOOR}"),
             ]);
-            target(
-                &mut cmd,
-                LINUX,
-                write_linker(&cross_dir, "zig-cc", &command, &[])?,
-            );
+            let linker = write_linker(&cross_dir, "zig-cc", &command, &[])?;
+            cmd.env(linker_env(LINUX), &linker);
+            Some(linker)
+        }
+        None => None,
+    };
+    let linux_lib = match (zig_linker, asked("linux64")) {
+        (_, false) => None,
+        (Some(linker), true) => {
+            target(&mut cmd, LINUX, linker);
             Some(
                 cross_dir
                     .join(LINUX)
@@ -238,35 +373,22 @@ pub fn build(
 
     let mut darwin_libs = Vec::new();
     if asked("darwin64") {
-        let targets_missing: Vec<&str> = DARWIN
-            .iter()
-            .map(|(t, _)| *t)
-            .filter(|t| !has_rust_target(t))
-            .collect();
-        match &zig {
-            Some(zig) if targets_missing.is_empty() => {
-                for (triple, zig_target) in DARWIN {
-                    let mut command = zig.clone();
-                    command.extend(["cc".into(), "-target".into(), zig_target.into()]);
-                    // The dylib's own name, instead of the build machine's path.
-                    let install_name = format!("-Wl,-install_name,@rpath/{MODEL_IDENTIFIER}.dylib");
-                    let name = format!("zig-cc-{triple}");
-                    target(
-                        &mut cmd,
-                        triple,
-                        write_linker(&cross_dir, &name, &command, &[install_name])?,
-                    );
-                    darwin_libs.push(
-                        cross_dir
-                            .join(triple)
-                            .join("release/libplanetary_gearbox.dylib"),
-                    );
+        let targets_missing: Vec<&str> =
+            DARWIN.into_iter().filter(|t| !has_rust_target(t)).collect();
+        let lld = find_ld64_lld();
+        match (&zig, &lld) {
+            (Some(zig), Some(lld)) if targets_missing.is_empty() => {
+                let libdir = darwin_libsystem(zig, &cross_dir.join("darwin-libsystem"))?;
+                for triple in DARWIN {
+                    target(&mut cmd, triple, write_darwin_linker(&cross_dir, triple, lld, &libdir)?);
+                    darwin_libs.push(cross_dir.join(triple).join("release/libplanetary_gearbox.dylib"));
                 }
             }
             _ => missing.push(format!(
                 "darwin64 needs {}",
                 [
                     zig.is_none().then_some(zig_missing.to_string()),
+                    lld.is_none().then_some("LLVM's ld64.lld (or FMU_LD64_LLD; scripts/cross.sh installs Debian's lld-16)".to_string()),
                     (!targets_missing.is_empty()).then(|| format!(
                         "the Rust targets {} (scripts/cross.sh adds them)",
                         targets_missing.join(", ")
@@ -396,6 +518,15 @@ mod tests {
             assert_eq!(be(&fat, arch + 16), 14);
             assert_eq!(&fat[offset..offset + size], &slice[..]);
         }
+    }
+
+    #[test]
+    fn tbd_targets_become_what_lld_reads() {
+        let text = "targets: [ x86_64-macos, arm64e-macos, \n  arm64e.x1-macos ]\nsymbols: [ _a, _b ]\nlibs: [ '/usr/lib/x.dylib' ]\n  - targets: [ arm64-macos, arm64e-macos ]\n";
+        assert_eq!(
+            super::tbd_for_lld(text),
+            "targets: [ x86_64-macos, arm64-macos ]\nsymbols: [ _a, _b ]\nlibs: [ '/usr/lib/x.dylib' ]\n  - targets: [ arm64-macos ]\n"
+        );
     }
 
     #[test]
