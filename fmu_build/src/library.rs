@@ -162,7 +162,6 @@ fn write_darwin_linker(
     ld: &str,
     libdir: &Path,
 ) -> Result<PathBuf, String> {
-    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
     let script = format!(
         r#"#!/bin/sh
 # Written by fmu_build: ld64.lld as the linker of the FMU's {triple} library,
@@ -183,15 +182,7 @@ exec '{ld}' -L '{libdir}' -install_name '@rpath/{MODEL_IDENTIFIER}.dylib' "$@"
 "#,
         libdir = libdir.display()
     );
-    let path = dir.join(format!("ld64-{triple}"));
-    std::fs::write(&path, script).map_err(|e| e.to_string())?;
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755))
-            .map_err(|e| e.to_string())?;
-    }
-    Ok(path)
+    write_script(&dir.join(format!("ld64-{triple}")), &script)
 }
 
 fn answers(cmd: &[String], arg: &str) -> bool {
@@ -216,31 +207,31 @@ fn has_rust_target(triple: &str) -> bool {
         })
 }
 
-/// Writes a linker wrapper for cargo: `exec <command> "$@" <extra>`.
-fn write_linker(
-    dir: &Path,
-    name: &str,
-    command: &[String],
-    extra: &[String],
-) -> Result<PathBuf, String> {
-    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-    let quote = |a: &String| format!("'{a}'");
-    let head: Vec<String> = command.iter().map(quote).collect();
-    let tail: Vec<String> = extra.iter().map(quote).collect();
-    let script = format!(
-        "#!/bin/sh\n# Written by fmu_build: the linker of the FMU's library.\nexec {} \"$@\" {}\n",
-        head.join(" "),
-        tail.join(" ")
-    );
-    let path = dir.join(name);
-    std::fs::write(&path, script).map_err(|e| e.to_string())?;
+/// Writes a linker wrapper for cargo: `exec <command> "$@"`.
+fn write_linker(dir: &Path, name: &str, command: &[String]) -> Result<PathBuf, String> {
+    let quoted: Vec<String> = command.iter().map(|a| format!("'{a}'")).collect();
+    write_script(
+        &dir.join(name),
+        &format!(
+            "#!/bin/sh\n# Written by fmu_build: the linker of the FMU's library.\nexec {} \"$@\"\n",
+            quoted.join(" ")
+        ),
+    )
+}
+
+/// Writes an executable shell script (a linker wrapper) and returns its path.
+fn write_script(path: &Path, text: &str) -> Result<PathBuf, String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    }
+    std::fs::write(path, text).map_err(|e| e.to_string())?;
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755))
+        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755))
             .map_err(|e| e.to_string())?;
     }
-    Ok(path)
+    Ok(path.to_path_buf())
 }
 
 fn linker_env(triple: &str) -> String {
@@ -315,7 +306,7 @@ pub fn build(
                 "-target".into(),
                 format!("x86_64-linux-gnu.{GLIBC_FLOOR}"),
             ]);
-            let linker = write_linker(&cross_dir, "zig-cc", &command, &[])?;
+            let linker = write_linker(&cross_dir, "zig-cc", &command)?;
             cmd.env(linker_env(LINUX), &linker);
             Some(linker)
         }
@@ -348,7 +339,7 @@ pub fn build(
                 target(
                     &mut cmd,
                     WINDOWS,
-                    write_linker(&cross_dir, "mingw-cc", &[cc], &[])?,
+                    write_linker(&cross_dir, "mingw-cc", &[cc])?,
                 );
                 win_lib = Some(
                     cross_dir
