@@ -127,18 +127,6 @@ fn reset_and_reuse(f: &Fmu) {
     assert_eq!((st, last), (OK, t));
 }
 
-fn init_with(f: &Fmu, reals: &[(&str, f64)], ints: &[(&str, i32)]) -> c_int {
-    for (name, x) in reals {
-        assert_eq!(f.set_real(vr(name), *x), OK, "{name}: {}", f.env.dump());
-    }
-    for (name, n) in ints {
-        assert_eq!(f.set_int(vr(name), *n), OK, "{name}: {}", f.env.dump());
-    }
-    assert_eq!(f.setup(None, 0.0, None), OK);
-    assert_eq!(f.enter_init(), OK);
-    f.exit_init()
-}
-
 fn assert_ends_safely(what: &str, end: &End) {
     match end {
         End::Finite { steps, t } => println!("{what}: finite over {steps} steps to t = {t:.4} s"),
@@ -157,13 +145,6 @@ fn assert_ends_safely(what: &str, end: &End) {
 /// backlash, contact loss detunes a resonance and bounds it (the meshes only
 /// push), and so does the stiffening of Hertzian balls; without both an
 /// undamped resonance grows without bound, and must end in Discard.
-const LINEAR_BEARINGS: [(&str, i32); 1] = [("bearing.model", 2)];
-const UNDAMPED_TIGHT: [(&str, f64); 4] = [
-    ("mesh.damping_ratio", 0.0),
-    ("bearing.damping_ratio", 0.0),
-    ("mesh.sun_planet_backlash", 0.0),
-    ("mesh.ring_planet_backlash", 0.0),
-];
 
 /// Undamped tight meshes on linear bearings (`UNDAMPED_TIGHT`), the torque oscillating at
 /// natural frequency k (several modes, two amplitudes), 20 steps per period.
@@ -372,34 +353,17 @@ fn fast_speed_ramp_through_the_resonances() {
 /// After fmi2Discard, only the FMI functions that the stepFailed state allows
 /// pass; doStep is refused; fmi2Terminated is false; and the instance comes
 /// back through fmi2SetFMUstate as well as through fmi2Reset.
-/// Initialises `f` undamped and drives it at a natural frequency until a step
-/// diverges. Returns the status of that step, its start time, its size and
-/// a state saved right after initialisation.
-fn drive_into_discard(f: &Fmu) -> (c_int, f64, f64, *mut c_void) {
-    assert_eq!(init_with(f, &UNDAMPED_TIGHT, &LINEAR_BEARINGS), OK);
-    let freq = f.get_real(vr("modal.frequency[6]")).1;
-    let (_, saved) = f.get_state();
-    let speed = f.get_real(vr("input_speed")).1;
-    let h = 1.0 / (20.0 * freq);
-    let mut t = 0.0;
-    let st = loop {
-        let torque = 30.0 + 3000.0 * (2.0 * PI * freq * t).sin();
-        assert_eq!(f.set_real(vr("input_torque"), torque), OK);
-        assert_eq!(f.set_real(vr("input_speed"), speed), OK);
-        let st = f.step(t, h);
-        if st != OK {
-            break st;
-        }
-        t += h;
-        assert!(t < 0.1, "no divergence");
-    };
-    (st, t, h, saved)
-}
 
 #[test]
 fn after_discard_the_state_machine_and_recovery() {
     let f = Fmu::new("discard");
-    let (st, t, h, saved) = drive_into_discard(&f);
+    let Divergence {
+        status: st,
+        t,
+        h,
+        saved,
+        ..
+    } = drive_into_discard(&f);
     assert_eq!(st, DISCARD, "{}", f.env.dump());
     assert_eq!(f.last_successful_time(), (OK, t));
     assert_eq!(f.terminated(), (OK, 0));
@@ -1222,7 +1186,12 @@ fn status_queries_after_a_normal_step_answer_or_discard_and_the_instance_goes_on
 #[test]
 fn status_queries_after_a_discard_answer_and_leave_the_instance_recoverable() {
     let f = Fmu::new("status-discard");
-    let (st, t, _, saved) = drive_into_discard(&f);
+    let Divergence {
+        status: st,
+        t,
+        saved,
+        ..
+    } = drive_into_discard(&f);
     assert_eq!(st, DISCARD, "{}", f.env.dump());
     assert_eq!(
         answered(&f),

@@ -691,30 +691,20 @@ struct BlobMeta {
     m: M,
 }
 
-/// A serialised state in stepFailed, made once per process: zero damping,
-/// the torque oscillating at the 6th natural frequency with ±3000 N.m
-/// diverges within a few milliseconds (see `tests/fmi_faults.rs`).
+/// A serialised state in stepFailed, made once per process by
+/// [`drive_into_discard`] (see `tests/fmi_faults.rs`).
 fn failed_blob() -> &'static BlobMeta {
     static BLOB: std::sync::OnceLock<BlobMeta> = std::sync::OnceLock::new();
     BLOB.get_or_init(|| {
         let f = Fmu::new("discard-seed");
-        assert_eq!(f.set_real(vr("mesh.damping_ratio"), 0.0), OK);
-        assert_eq!(f.set_real(vr("bearing.damping_ratio"), 0.0), OK);
-        f.init();
-        let freq = f.get_real(vr("modal.frequency[6]")).1;
-        let speed = f.get_real(vr("input_speed")).1;
-        let h = 1.0 / (20.0 * freq);
-        let mut t = 0.0;
-        let torque = loop {
-            let torque = 30.0 + 3000.0 * (2.0 * std::f64::consts::PI * freq * t).sin();
-            assert_eq!(f.set_real(vr("input_torque"), torque), OK);
-            match f.step(t, h) {
-                OK => t += h,
-                DISCARD => break torque,
-                st => panic!("seeding a discarded state: status {st}: {}", f.env.dump()),
-            }
-            assert!(t < 0.2, "seeding a discarded state: no divergence");
-        };
+        let end = drive_into_discard(&f);
+        assert_eq!(
+            end.status,
+            DISCARD,
+            "seeding a discarded state: {}",
+            f.env.dump()
+        );
+        let (t, torque, speed) = (end.t, end.torque, end.speed);
         let (st, state) = f.get_state();
         assert_eq!(st, OK);
         let (st, bytes) = f.serialize(state);

@@ -343,3 +343,72 @@ pub fn output_vrs() -> Vec<u32> {
         .map(|v| v.value_reference)
         .collect()
 }
+
+/// `bearing.model = constant` (Enumeration code 2): linear springs, no
+/// Hertzian stiffening to bound a resonance.
+pub const LINEAR_BEARINGS: [(&str, i32); 1] = [("bearing.model", 2)];
+/// No damping and no backlash: the meshes never lose contact, so nothing
+/// but the solver's bound stops a driven resonance.
+pub const UNDAMPED_TIGHT: [(&str, f64); 4] = [
+    ("mesh.damping_ratio", 0.0),
+    ("bearing.damping_ratio", 0.0),
+    ("mesh.sun_planet_backlash", 0.0),
+    ("mesh.ring_planet_backlash", 0.0),
+];
+
+/// Sets the given Real and Integer parameters, then sets up at t = 0, enters
+/// and exits initialisation; the status of fmi2ExitInitializationMode.
+pub fn init_with(f: &Fmu, reals: &[(&str, f64)], ints: &[(&str, i32)]) -> c_int {
+    for (name, x) in reals {
+        assert_eq!(f.set_real(vr(name), *x), OK, "{name}: {}", f.env.dump());
+    }
+    for (name, n) in ints {
+        assert_eq!(f.set_int(vr(name), *n), OK, "{name}: {}", f.env.dump());
+    }
+    assert_eq!(f.setup(None, 0.0, None), OK);
+    assert_eq!(f.enter_init(), OK);
+    f.exit_init()
+}
+
+/// How [`drive_into_discard`] ended.
+pub struct Divergence {
+    /// Status of the step that did not complete.
+    pub status: c_int,
+    /// Its start time [s], its size [s], the torque and speed set for it.
+    pub t: f64,
+    pub h: f64,
+    pub torque: f64,
+    pub speed: f64,
+    /// A state saved right after initialisation.
+    pub saved: *mut c_void,
+}
+
+/// Initialises `f` undamped on linear bearings with tight meshes and drives
+/// it with ±3000 N·m at its 6th natural frequency, 20 steps per period,
+/// until a step does not complete (a few milliseconds).
+pub fn drive_into_discard(f: &Fmu) -> Divergence {
+    assert_eq!(init_with(f, &UNDAMPED_TIGHT, &LINEAR_BEARINGS), OK);
+    let freq = f.get_real(vr("modal.frequency[6]")).1;
+    let (_, saved) = f.get_state();
+    let speed = f.get_real(vr("input_speed")).1;
+    let h = 1.0 / (20.0 * freq);
+    let mut t = 0.0;
+    loop {
+        let torque = 30.0 + 3000.0 * (2.0 * std::f64::consts::PI * freq * t).sin();
+        assert_eq!(f.set_real(vr("input_torque"), torque), OK);
+        assert_eq!(f.set_real(vr("input_speed"), speed), OK);
+        let status = f.step(t, h);
+        if status != OK {
+            return Divergence {
+                status,
+                t,
+                h,
+                torque,
+                speed,
+                saved,
+            };
+        }
+        t += h;
+        assert!(t < 0.1, "no divergence: {}", f.env.dump());
+    }
+}
