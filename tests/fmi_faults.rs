@@ -141,11 +141,6 @@ fn assert_ends_safely(what: &str, end: &End) {
 // Numerical faults
 // ---------------------------------------------------------------------------
 
-/// Zero mesh and bearing damping, tight meshes and linear bearings: with
-/// backlash, contact loss detunes a resonance and bounds it (the meshes only
-/// push), and so does the stiffening of Hertzian balls; without both an
-/// undamped resonance grows without bound, and must end in Discard.
-
 /// Undamped tight meshes on linear bearings (`UNDAMPED_TIGHT`), the torque oscillating at
 /// natural frequency k (several modes, two amplitudes), 20 steps per period.
 #[test]

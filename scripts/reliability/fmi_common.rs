@@ -347,8 +347,10 @@ pub fn output_vrs() -> Vec<u32> {
 /// `bearing.model = constant` (Enumeration code 2): linear springs, no
 /// Hertzian stiffening to bound a resonance.
 pub const LINEAR_BEARINGS: [(&str, i32); 1] = [("bearing.model", 2)];
-/// No damping and no backlash: the meshes never lose contact, so nothing
-/// but the solver's bound stops a driven resonance.
+/// No damping and no backlash. With backlash, contact loss detunes a
+/// resonance and bounds it (the meshes only push), and so does the
+/// stiffening of Hertzian balls; without both (with [`LINEAR_BEARINGS`]) an
+/// undamped resonance grows without bound, and must end in Discard.
 pub const UNDAMPED_TIGHT: [(&str, f64); 4] = [
     ("mesh.damping_ratio", 0.0),
     ("bearing.damping_ratio", 0.0),
