@@ -294,3 +294,58 @@ fn ball_passes_vary_the_bearing_stiffness_in_a_run_from_standstill() {
         );
     }
 }
+
+#[test]
+fn a_crack_the_constant_mesh_model_cannot_represent_is_named_in_a_note() {
+    let constant = parse_config("mesh.model = \"constant\"").unwrap();
+    let with = |gear: CrackedGear, depth: f64, p: &Params| Params {
+        crack_gear: gear,
+        crack_depth: depth,
+        ..p.clone()
+    };
+    for (gear, name) in [
+        (CrackedGear::Sun, "sun"),
+        (CrackedGear::Planet, "planet"),
+        (CrackedGear::Ring, "ring"),
+    ] {
+        let sim = Simulation::new(&with(gear, 1.8e-3, &constant)).unwrap();
+        assert_eq!(sim.notes().len(), 1, "{:?}", sim.notes());
+        let note = &sim.notes()[0];
+        for words in [
+            format!("crack.gear = {name}"),
+            "crack.depth = 0.0018 m".to_string(),
+            "mesh.model = constant".to_string(),
+            "mesh.sun_planet_stiffness = 400000000 N/m".to_string(),
+            "mesh.ring_planet_stiffness = 600000000 N/m".to_string(),
+            "no tooth-by-tooth variation".to_string(),
+        ] {
+            assert!(note.contains(&words), "{note:?} does not say {words:?}");
+        }
+    }
+    // Nothing to say without a crack, with a crack of no depth, or with the
+    // mesh model that represents the crack.
+    for p in [
+        with(CrackedGear::None, 1.8e-3, &constant),
+        with(CrackedGear::Sun, 0.0, &constant),
+        with(CrackedGear::Sun, 1.8e-3, &Params::default()),
+    ] {
+        assert!(Simulation::new(&p).unwrap().notes().is_empty());
+    }
+    // What the note says holds: under the constant mesh model the cracked
+    // run is the healthy one, sample for sample.
+    let run = |p: &Params| {
+        record(
+            p,
+            &RunSpec {
+                settle: 0.0,
+                duration: 0.02,
+                sample_rate: 20_000.0,
+                final_speed: p.operating_input_speed,
+            },
+        )
+        .unwrap()
+    };
+    let healthy = run(&constant);
+    let cracked = run(&with(CrackedGear::Sun, 1.8e-3, &constant));
+    assert_eq!(healthy.series, cracked.series);
+}

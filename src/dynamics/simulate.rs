@@ -11,7 +11,7 @@ use super::codec::{DecodeError, Decoder, Encoder};
 use super::integrator::{Dopri5, IntegrationError};
 use super::model::{DynamicModel, Inputs, Kinematics, Probe, Stiffness};
 use super::outputs::{evaluate_outputs, OutputInputs};
-use crate::params::Params;
+use crate::params::{Choice, MeshModel, Params};
 use crate::system::SystemError;
 
 /// Why a simulation failed.
@@ -186,7 +186,8 @@ impl Simulation {
             1e-4
         };
         let solver = Dopri5::new(0.0, y, p.simulation_tolerance, atol, h_max);
-        let notes = start_notes(&model, &q0, rate, torque);
+        let mut notes = start_notes(&model, &q0, rate, torque);
+        notes.extend(ignored_crack(p));
         Ok(Simulation {
             events: model.event_fractions(),
             sensor: (p.sensor_angle, p.sensor_window),
@@ -216,7 +217,8 @@ impl Simulation {
         })
     }
 
-    /// Notes on the start: e.g. that no unique equilibrium existed.
+    /// Notes on the start: e.g. that no unique equilibrium existed, or that
+    /// the mesh model cannot represent the crack that was set.
     pub fn notes(&self) -> &[String] {
         &self.notes
     }
@@ -505,6 +507,24 @@ fn start_notes(model: &DynamicModel, q0: &[f64], rate: f64, torque: f64) -> Vec<
     } else {
         Vec::new()
     }
+}
+
+/// A crack acts only through the tooth-by-tooth mesh stiffness: the cracked
+/// pair's table replaces the healthy one while the cracked tooth is in
+/// contact. `mesh.model = constant` holds every mesh at one stiffness, so a
+/// crack set with it changes nothing and the run is the healthy gearbox's;
+/// say so rather than let the results pass for a cracked gearbox's.
+fn ignored_crack(p: &Params) -> Option<String> {
+    if p.mesh_model != MeshModel::Constant || !p.has_crack() {
+        return None;
+    }
+    Some(format!(
+        "crack.gear = {} with crack.depth = {} m has no effect: mesh.model = constant holds each mesh at one stiffness (mesh.sun_planet_stiffness = {} N/m, mesh.ring_planet_stiffness = {} N/m) with no tooth-by-tooth variation, so the cracked tooth's loss of stiffness is not represented and the results are the healthy gearbox's; mesh.model = potential_energy models the crack",
+        p.crack_gear.name(),
+        p.crack_depth,
+        p.mesh_sun_planet_stiffness,
+        p.mesh_ring_planet_stiffness
+    ))
 }
 
 /// A bound on the static displacement per N·m of input torque [m/(N·m)]:

@@ -478,6 +478,12 @@ impl Params {
         ]
     }
 
+    /// Whether a tooth carries a crack: a cracked gear and a depth above
+    /// zero (a crack of no depth removes nothing from the tooth).
+    pub fn has_crack(&self) -> bool {
+        self.crack_gear != CrackedGear::None && self.crack_depth > 0.0
+    }
+
     /// Index of the parameter called `name` in [`PARAMETERS`].
     pub fn index_of(name: &str) -> Option<usize> {
         PARAMETERS.iter().position(|s| s.name == name)

@@ -266,6 +266,15 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
     let h = run_case(&healthy, &f)?;
     let c = run_case(&cracked, &f)?;
     let wall = start.elapsed().as_secs_f64();
+    // The start notes of both cases, each once: a note on the operating
+    // point (e.g. at zero torque) comes from both.
+    let mut notes: Vec<String> = Vec::new();
+    for note in h.rec.notes.iter().chain(&c.rec.notes) {
+        if !notes.contains(note) {
+            notes.push(note.clone());
+        }
+    }
+    super::warn_all(&notes);
     let peaks = |case: &Case| json!({"sun": case.peaks_mm_s[0], "planet": case.peaks_mm_s[1], "ring": case.peaks_mm_s[2]});
     let measured_mesh = peak_near(&h.spectrum, f.mesh, 2.0).map_or(f.mesh, |(fr, _)| fr);
     let report = json!({
