@@ -95,3 +95,104 @@ fn planets_are_sequentially_phased_and_both_meshes_shift_alike() {
         assert!((g - expect).abs() < 1e-9, "planet {}: ring {g}", n + 1);
     }
 }
+
+/// Whether φ lies inside one of the contact's intervals, and how far it is
+/// from the nearest end [cycles].
+fn inside(c: &planetary_gearbox::dynamics::CrackContact, phi: f64) -> (bool, f64) {
+    let x = (phi - c.start).rem_euclid(c.period);
+    let to_end = x.min((x - c.length).abs()).min(c.period - x);
+    (x < c.length, to_end)
+}
+
+#[test]
+fn crack_contacts_are_where_the_cracked_model_stiffness_differs() {
+    use planetary_gearbox::dynamics::{DynamicModel, Inputs, Kinematics, Stiffness};
+    use planetary_gearbox::params::CrackedGear;
+    // Every mesh loaded on its drive flank at every angle: a large torque,
+    // no transmission error to open a mesh.
+    let healthy = Params {
+        operating_input_torque: 300.0,
+        mesh_transmission_error: 0.0,
+        ..Params::default()
+    };
+    let base = DynamicModel::new(&healthy).unwrap();
+    let rate = base.relative_rate(healthy.operating_input_speed);
+    let q = base
+        .static_equilibrium(rate, 300.0, Stiffness::Instantaneous)
+        .unwrap();
+    let zs = f64::from(base.system.geometry.sun.teeth);
+    let stiffness = |model: &DynamicModel, phi: f64| {
+        let mut probe = model.probe();
+        let mut acc = vec![0.0; model.dofs()];
+        let inputs = Inputs {
+            kinematics: Kinematics {
+                angle: phi * 2.0 * PI / zs,
+                rate,
+                acceleration: 0.0,
+            },
+            input_torque: 300.0,
+            stiffness: Stiffness::Instantaneous,
+        };
+        model.accelerations(&inputs, &q, &vec![0.0; q.len()], &mut acc, Some(&mut probe));
+        probe.mesh_stiffness
+    };
+    for (gear, tooth, planet, meshes) in [
+        (CrackedGear::Sun, 5, 1, 3),
+        (CrackedGear::Planet, 3, 2, 2),
+        (CrackedGear::Ring, 7, 1, 3),
+    ] {
+        let p = Params {
+            crack_gear: gear,
+            crack_tooth: tooth,
+            crack_planet: planet,
+            ..healthy.clone()
+        };
+        let cracked = DynamicModel::new(&p).unwrap();
+        let contacts = cracked.crack_contacts();
+        assert_eq!(contacts.len(), meshes, "{gear:?}");
+        let period = contacts[0].period;
+        let samples = 64 * period as usize;
+        let mut differing = 0;
+        for i in 0..samples {
+            let phi = (i as f64 + 0.5) * period / samples as f64;
+            let (k_h, k_c) = (stiffness(&base, phi), stiffness(&cracked, phi));
+            for n in 0..k_h.len() {
+                for m in 0..2 {
+                    assert!(k_h[n][m] > 0.0, "mesh ({n}, {m}) open at φ = {phi}");
+                    let differs = (k_c[n][m] / k_h[n][m] - 1.0).abs() > 1e-6;
+                    differing += usize::from(differs);
+                    let contact = contacts.iter().find(|c| c.planet == n && c.mesh == m);
+                    let (expected, margin) = contact.map_or((false, 1.0), |c| inside(c, phi));
+                    if margin > 1e-6 {
+                        assert_eq!(
+                            differs,
+                            expected,
+                            "{gear:?}: planet {}, mesh {m}, φ = {phi}: stiffness {} vs healthy {}",
+                            n + 1,
+                            k_c[n][m],
+                            k_h[n][m]
+                        );
+                    }
+                }
+            }
+        }
+        // The crack acted over its contacts' share of the samples.
+        let share: f64 = contacts.iter().map(|c| c.length / c.period).sum();
+        let measured = differing as f64 / samples as f64;
+        assert!(
+            (measured - share).abs() < 2.0 * meshes as f64 / 64.0 / period,
+            "{gear:?}: {measured} vs {share}"
+        );
+    }
+    // No contacts without a crack, or where the mesh model ignores it.
+    assert!(base.crack_contacts().is_empty());
+    let constant = Params {
+        crack_gear: CrackedGear::Sun,
+        mesh_model: planetary_gearbox::params::MeshModel::Constant,
+        ..healthy
+    };
+    assert!(DynamicModel::new(&constant)
+        .unwrap()
+        .crack_contacts()
+        .is_empty());
+}

@@ -25,7 +25,7 @@ use nalgebra::DVector;
 
 use super::bearings::{support_laws, SupportLaw, SupportState};
 use crate::gear::{Flank, GearSetStiffness};
-use crate::params::{MeshModel, Params};
+use crate::params::{CrackedGear, MeshModel, Params};
 use crate::system::{
     mesh_force, operating_points, planet_offset, Central, PlanetarySystem, SystemError,
 };
@@ -81,6 +81,25 @@ pub struct Probe {
     pub central_bearing_balls: [(u32, f64); 2],
     /// Torque the load applies to the carrier [N·m] (see module doc).
     pub carrier_reaction: f64,
+}
+
+/// Where the cracked tooth is in contact, on its drive flank, with one
+/// planet's mesh: over planet 1's sun-mesh position φ [mesh cycles]
+/// ([`DynamicModel::mesh_position`]) in [start + j·period, start + j·period +
+/// length] for every integer j. Under the drive torque these are the spans
+/// over which the crack acts, the origin of the cracked gearbox's shocks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrackContact {
+    /// The planet, from 0.
+    pub planet: usize,
+    /// 0: its sun–planet mesh, 1: its ring–planet mesh.
+    pub mesh: usize,
+    /// φ of an entry of the cracked tooth, in [0, period) [cycles].
+    pub start: f64,
+    /// Cycles the cracked tooth stays in contact: the mesh's contact ratio.
+    pub length: f64,
+    /// Cycles from one entry to the next: the cracked gear's tooth count.
+    pub period: f64,
 }
 
 /// The evaluable model.
@@ -260,6 +279,54 @@ impl DynamicModel {
     /// The relative sun rate θ' for an input (sun) speed ω_s [rad/s].
     pub fn relative_rate(&self, input_speed: f64) -> f64 {
         input_speed * self.teeth[2] / (self.teeth[0] + self.teeth[2])
+    }
+
+    /// Where the cracked tooth meets the planets ([`CrackContact`]); none
+    /// when no crack acts (no crack set, or mesh.model = constant).
+    ///
+    /// The meshes' numbering ([`MeshStiffness::at`] with the offsets of
+    /// [`crate::system::MeshPhasing`]): sun tooth k meets planet n at that
+    /// planet's sun-mesh cycle k, ring tooth k at its ring-mesh cycle k, and
+    /// planet tooth k enters both its meshes at their cycle k. A mesh's
+    /// position is φ plus its offset, so the cracked tooth k enters at
+    /// φ = k − offset modulo the cracked gear's teeth.
+    ///
+    /// [`MeshStiffness::at`]: crate::gear::MeshStiffness::at
+    pub fn crack_contacts(&self) -> Vec<CrackContact> {
+        let p = &self.params;
+        if !(p.has_crack() && self.time_varying_mesh) {
+            return Vec::new();
+        }
+        let g = &self.system.geometry;
+        let planets = 0..self.system.planets.len();
+        let (teeth, meshes): (u32, Vec<(usize, usize)>) = match p.crack_gear {
+            CrackedGear::None => return Vec::new(),
+            CrackedGear::Sun => (g.sun.teeth, planets.map(|n| (n, 0)).collect()),
+            CrackedGear::Ring => (g.ring.teeth, planets.map(|n| (n, 1)).collect()),
+            CrackedGear::Planet => {
+                let n = p.crack_planet as usize - 1;
+                (g.planet.teeth, vec![(n, 0), (n, 1)])
+            }
+        };
+        let period = f64::from(teeth);
+        let tooth = f64::from(p.crack_tooth);
+        let ph = &self.system.phasing;
+        meshes
+            .into_iter()
+            .map(|(planet, mesh)| {
+                let (offset, table) = match mesh {
+                    0 => (ph.sun[planet], &self.gears.sun_planet),
+                    _ => (ph.ring[planet], &self.gears.ring_planet),
+                };
+                CrackContact {
+                    planet,
+                    mesh,
+                    start: (tooth - offset).rem_euclid(period),
+                    length: table.contact_ratio(),
+                    period,
+                }
+            })
+            .collect()
     }
 
     /// The mesh positions (cycles) where a pair enters or leaves contact on
