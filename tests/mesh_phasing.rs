@@ -163,6 +163,9 @@ fn crack_contacts_are_where_the_cracked_model_stiffness_differs() {
                     differing += usize::from(differs);
                     let contact = contacts.iter().find(|c| c.planet == n && c.mesh == m);
                     let (expected, margin) = contact.map_or((false, 1.0), |c| inside(c, phi));
+                    if let Some(c) = contact {
+                        assert_eq!(c.touches(phi), expected, "φ = {phi}");
+                    }
                     if margin > 1e-6 {
                         assert_eq!(
                             differs,

@@ -102,6 +102,13 @@ pub struct CrackContact {
     pub period: f64,
 }
 
+impl CrackContact {
+    /// Whether the cracked tooth is in this mesh at φ [cycles].
+    pub fn touches(&self, phi: f64) -> bool {
+        (phi - self.start).rem_euclid(self.period) < self.length
+    }
+}
+
 /// The evaluable model.
 #[derive(Debug, Clone)]
 pub struct DynamicModel {
