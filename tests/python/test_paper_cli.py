@@ -1,7 +1,9 @@
 """`gearbox paper`: the JSON contract against independent computations from
-the files it writes, and its PNG figures (Figures 6-10 of the paper)."""
+the files it writes, and its PNG figures (Figures 6-10 of the paper): drawn,
+and nothing drawn outside their panels."""
 import csv
 import json
+import pathlib
 
 import numpy as np
 import pytest
@@ -9,6 +11,7 @@ import pytest
 matplotlib = pytest.importorskip("matplotlib")
 from matplotlib import image  # noqa: E402
 
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 ZS, ZR = 28, 71
 SPEED_RPM = 1000.0
 
@@ -47,12 +50,15 @@ def test_json_contract_against_the_written_series(paper):
         assert abs(f[band][np.argmax(a[band])] - report["mesh_frequency_hz"]) <= f[1] - f[0]
 
 
+HEALTHY, CRACKED, DIFFERENCE = (31, 119, 180), (214, 39, 40), (148, 103, 189)
+
+
 @pytest.mark.parametrize(
     "name, size, colours",
     [
-        ("paper_velocity.png", (900, 1100), [(31, 119, 180), (214, 39, 40)]),  # healthy, cracked
-        ("paper_spectrum.png", (800, 1100), [(0, 0, 0)]),
-        ("paper_sensor.png", (800, 1100), [(0, 0, 0)]),
+        ("paper_velocity.png", (1000, 1500), [HEALTHY, CRACKED, DIFFERENCE]),
+        ("paper_spectrum.png", (920, 1500), [HEALTHY, CRACKED]),
+        ("paper_sensor.png", (920, 1500), [HEALTHY, CRACKED]),
     ],
 )
 def test_figures_are_drawn(paper, name, size, colours):
@@ -63,3 +69,33 @@ def test_figures_are_drawn(paper, name, size, colours):
     assert np.mean(np.all(rgb == 255, axis=1)) > 0.5  # a white page ...
     for colour in colours:  # ... with the curves on it
         assert np.sum(np.all(rgb == colour, axis=1)) > 2000, (name, colour)
+
+
+def coloured(path):
+    """Where a PNG is not grey: R, G and B not all equal."""
+    rgb = np.round(image.imread(path)[..., :3] * 255).astype(int)
+    return rgb.max(axis=-1) != rgb.min(axis=-1)
+
+
+def test_nothing_is_drawn_outside_the_panels(paper):
+    """The figures draw data, markers and their labels in colour, and text,
+    axes and grid in black and greys (anti-aliased black on white stays
+    grey). So a coloured pixel outside every panel's plot area (figures.json:
+    [x0, y0, x1, y1) in pixels, right and bottom edges excluded, written by
+    the code that draws them) is data drawn outside its panel: a line beyond
+    its axis range, a thick line's spikes, a label over the edge. Checked on
+    the figures just drawn and on the README's copies in docs/img, which
+    must be these figures (same size and layout)."""
+    _, out = paper
+    layout = json.loads((out / "figures.json").read_text())
+    assert sorted(layout) == sorted(p.name for p in out.glob("*.png")), "a figure without its layout"
+    for name, figure in layout.items():
+        for path in (out / name, ROOT / "docs" / "img" / name):
+            ink = coloured(path)
+            assert ink.shape == (figure["height"], figure["width"]), path
+            outside = np.ones_like(ink)
+            for x0, y0, x1, y1 in figure["plot_areas"]:
+                outside[y0:y1, x0:x1] = False
+                assert ink[y0:y1, x0:x1].sum() > 5000, f"{path}: panel {x0, y0, x1, y1} has no data"
+            stray = np.argwhere(ink & outside)
+            assert len(stray) == 0, f"{path}: {len(stray)} coloured pixels outside the panels, e.g. (row, column) {stray[:5].tolist()}"

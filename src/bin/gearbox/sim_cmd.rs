@@ -9,7 +9,7 @@ use planetary_gearbox::analysis::{
     amplitude_spectrum, indicators, order_spectrum, peak_near, sideband_energy_ratio, sidebands,
     Spectrum, Window,
 };
-use planetary_gearbox::dynamics::{record, Recording, RunSpec};
+use planetary_gearbox::dynamics::{record, DynamicModel, Recording, RunSpec};
 use planetary_gearbox::gear::PlanetaryGeometry;
 use planetary_gearbox::params::{CrackedGear, Params};
 use planetary_gearbox::system::{operating_points, Bodies, Support};
@@ -184,6 +184,62 @@ struct Case {
     indicators: Value,
 }
 
+/// Side-band orders searched on each side of the mesh line.
+const SIDEBAND_ORDERS: u32 = 3;
+
+/// A family of side bands searched around f_m: the report's key, the
+/// figures' symbol, what its spacing is, the spacing [Hz], and whether the
+/// sensor's spectrum is searched for it too (the sun's is for every family).
+struct SidebandFamily {
+    key: &'static str,
+    symbol: &'static str,
+    meaning: &'static str,
+    spacing: f64,
+    in_sensor: bool,
+}
+
+fn families(f: &Frequencies) -> [SidebandFamily; 6] {
+    let family = |key, symbol, meaning, spacing, in_sensor| SidebandFamily {
+        key,
+        symbol,
+        meaning,
+        spacing,
+        in_sensor,
+    };
+    [
+        family(
+            "bearing",
+            "B",
+            "planet bearing ball pass f_b",
+            f.bearing,
+            true,
+        ),
+        family(
+            "sun_fault",
+            "F",
+            "cracked tooth meets a planet N(f_s − f_c)",
+            f.sun_fault,
+            true,
+        ),
+        family("sun_shaft", "S", "sun shaft f_s", f.sun, false),
+        family(
+            "planet_pass",
+            "P",
+            "planet passes N·f_c",
+            f.planet_pass,
+            true,
+        ),
+        family(
+            "sun_relative",
+            "R",
+            "sun relative to carrier f_s − f_c",
+            f.sun - f.carrier,
+            false,
+        ),
+        family("carrier", "C", "carrier f_c", f.carrier, true),
+    ]
+}
+
 /// Settling and recording lengths of the paper case [s]: settling well past
 /// the slowest decay, recording 9 carrier revolutions at 1000 rpm.
 const PAPER_SETTLE: f64 = 0.3;
@@ -212,20 +268,23 @@ fn run_case(p: &Params, f: &Frequencies) -> Result<Case, String> {
         amplitude_spectrum(sensor, PAPER_SAMPLE_RATE, Window::Hann).map_err(err)?;
     let mesh_amplitude = peak_near(&spectrum, f.mesh, 2.0).map_or(0.0, |(_, a)| a);
     let band = |spec: &Spectrum, spacing: f64| -> Value {
-        sidebands(spec, f.mesh, spacing, 3, 3.0)
+        sidebands(spec, f.mesh, spacing, SIDEBAND_ORDERS, 3.0)
             .iter()
             .filter(|b| b.found)
             .map(|b| json!({"order": b.order, "frequency_hz": b.frequency_hz, "amplitude": b.amplitude}))
             .collect()
     };
+    let group = |spec: &Spectrum, sensor: bool| -> Value {
+        families(f)
+            .iter()
+            .filter(|fam| fam.in_sensor || !sensor)
+            .map(|fam| (fam.key.to_string(), band(spec, fam.spacing)))
+            .collect::<serde_json::Map<_, _>>()
+            .into()
+    };
     let bands = json!({
-        "sun_velocity": {
-            "bearing": band(&spectrum, f.bearing), "sun_shaft": band(&spectrum, f.sun),
-            "sun_relative": band(&spectrum, f.sun - f.carrier), "sun_fault": band(&spectrum, f.sun_fault),
-            "carrier": band(&spectrum, f.carrier), "planet_pass": band(&spectrum, f.planet_pass)},
-        "sensor_acceleration": {
-            "bearing": band(&sensor_spectrum, f.bearing), "sun_fault": band(&sensor_spectrum, f.sun_fault),
-            "carrier": band(&sensor_spectrum, f.carrier), "planet_pass": band(&sensor_spectrum, f.planet_pass)},
+        "sun_velocity": group(&spectrum, false),
+        "sensor_acceleration": group(&sensor_spectrum, true),
     });
     let g = PlanetaryGeometry::new(p).map_err(err)?;
     let ind = indicators(sensor, PAPER_SAMPLE_RATE, f.carrier, g.ring.teeth, 1).map_err(err)?;
@@ -295,7 +354,7 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
         "wall_time_s": wall,
     });
     if let Some(dir) = out {
-        write_paper_files(dir, &report, &h, &c)?;
+        write_paper_files(dir, &report, &f, &cracked, [&h, &c])?;
     }
     if json_out {
         return Ok(format!("{report}\n"));
@@ -342,7 +401,13 @@ fn paper_table(f: &Frequencies, measured: f64, h: &Case, c: &Case, wall: f64) ->
     s
 }
 
-fn write_paper_files(dir: &Path, report: &Value, h: &Case, c: &Case) -> Result<(), String> {
+fn write_paper_files(
+    dir: &Path,
+    report: &Value,
+    f: &Frequencies,
+    cracked: &Params,
+    [h, c]: [&Case; 2],
+) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
     let write = |name: &str, text: String| {
         let path = dir.join(name);
@@ -376,18 +441,25 @@ fn write_paper_files(dir: &Path, report: &Value, h: &Case, c: &Case) -> Result<(
         }
         write(&format!("paper_{label}_spectrum.csv"), s)?;
     }
-    write_paper_figures(dir, report, h, c)
+    write_paper_figures(dir, f, cracked, h, c)
 }
 
 /// paper_velocity.png (Figures 6–8), paper_spectrum.png (Figures 9–10) and
-/// paper_sensor.png (the housing signal with its side bands).
-fn write_paper_figures(dir: &Path, report: &Value, h: &Case, c: &Case) -> Result<(), String> {
-    let freq = &report["characteristic_frequencies_hz"];
-    let hz = |k: &str| freq[k].as_f64().ok_or(format!("missing frequency {k}"));
-    let span = 2.0 / (hz("sun_shaft")? - hz("carrier")?);
+/// paper_sensor.png (the housing signal with its side bands), and their
+/// layout in figures.json: each one's size and the pixel rectangles of its
+/// panels' plot areas, outside which nothing but text and axes is drawn.
+fn write_paper_figures(
+    dir: &Path,
+    f: &Frequencies,
+    cracked: &Params,
+    h: &Case,
+    c: &Case,
+) -> Result<(), String> {
+    use super::figures::{spectrum_figure, velocity_figure, Family, SpectrumPanel, Trace};
+    let span = 2.0 / (f.sun - f.carrier);
     let mut traces = Vec::new();
     for (k, (body, name)) in COMPARED.iter().enumerate() {
-        traces.push(super::figures::Trace {
+        traces.push(Trace {
             body,
             name,
             healthy: h.rec.series(name).ok_or("missing output")?,
@@ -396,30 +468,94 @@ fn write_paper_figures(dir: &Path, report: &Value, h: &Case, c: &Case) -> Result
             paper: [PAPER_PEAKS[k].0, PAPER_PEAKS[k].1],
         });
     }
-    super::figures::velocity_figure(&dir.join("paper_velocity.png"), &h.rec.time, span, &traces)?;
-    let mesh = hz("mesh")?;
-    let bands = &report["sidebands"];
+    let mut layout = serde_json::Map::new();
+    let file = "paper_velocity.png";
+    let contacts = crack_spans(cracked, &c.rec)?;
+    let drawn = velocity_figure(&dir.join(file), &h.rec.time, span, &traces, &contacts)?;
+    layout.insert(file.into(), drawn.to_json());
+    let families = families(f);
+    let found = |bands: &Value| -> Vec<(i64, f64, f64)> {
+        bands
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|b| {
+                Some((
+                    b["order"].as_i64()?,
+                    b["frequency_hz"].as_f64()?,
+                    b["amplitude"].as_f64()?,
+                ))
+            })
+            .collect()
+    };
     for (file, title, group, spectrum) in [
         (
             "paper_spectrum.png",
-            "sun velocity (carrier-frame y) spectrum [m/s]",
+            "Sun velocity (carrier-frame y) amplitude spectrum [m/s]; side bands found at f_m + n·Δ labelled by family and n",
             "sun_velocity",
             (|case: &Case| &case.spectrum) as fn(&Case) -> &Spectrum,
         ),
         (
             "paper_sensor.png",
-            "housing sensor acceleration spectrum [m/s2]",
+            "Housing sensor acceleration amplitude spectrum [m/s²]; side bands found at f_m + n·Δ labelled by family and n",
             "sensor_acceleration",
             |case: &Case| &case.sensor_spectrum,
         ),
     ] {
-        let panels =
-            [("healthy", h), ("cracked", c)].map(|(label, case)| super::figures::SpectrumPanel {
-                case: label,
-                spectrum: spectrum(case),
-                bands: &bands[label][group],
-            });
-        super::figures::spectrum_figure(&dir.join(file), title, mesh, &panels)?;
+        let panels = [("healthy", h), ("cracked", c)].map(|(label, case)| SpectrumPanel {
+            case: label,
+            cracked: label == "cracked",
+            spectrum: spectrum(case),
+            families: families
+                .iter()
+                .filter_map(|fam| {
+                    let bands = case.bands[group].get(fam.key)?;
+                    Some(Family {
+                        key: fam.key,
+                        symbol: fam.symbol,
+                        meaning: fam.meaning,
+                        spacing_hz: fam.spacing,
+                        found: found(bands),
+                    })
+                })
+                .collect(),
+        });
+        let drawn = spectrum_figure(&dir.join(file), title, f.mesh, SIDEBAND_ORDERS, &panels)?;
+        layout.insert(file.into(), drawn.to_json());
     }
-    Ok(())
+    let path = dir.join("figures.json");
+    std::fs::write(&path, format!("{}\n", Value::Object(layout)))
+        .map_err(|e| format!("cannot write `{}`: {e}", path.display()))
+}
+
+/// The stretches of the recording during which the cracked tooth is in
+/// contact with a planet's mesh ([`DynamicModel::crack_contacts`]), to the
+/// sample, labelled by the planet.
+fn crack_spans(p: &Params, rec: &Recording) -> Result<Vec<super::figures::CrackSpan>, String> {
+    let model = DynamicModel::new(p).map_err(err)?;
+    let t0 = rec.time.first().copied().unwrap_or(0.0);
+    let mut spans = Vec::new();
+    for contact in model.crack_contacts() {
+        let touching: Vec<bool> = rec
+            .angle
+            .iter()
+            .map(|&a| contact.touches(model.mesh_position(a)))
+            .collect();
+        // Runs of touching samples: from the first to the last of each.
+        let mut i = 0;
+        while i < touching.len() {
+            if !touching[i] {
+                i += 1;
+                continue;
+            }
+            let end = touching[i..].iter().take_while(|&&x| x).count() + i;
+            spans.push(super::figures::CrackSpan {
+                label: format!("P{}", contact.planet + 1),
+                from: rec.time[i] - t0,
+                to: rec.time[end - 1] - t0,
+            });
+            i = end;
+        }
+    }
+    Ok(spans)
 }
