@@ -59,6 +59,7 @@ MODEL_IDENTIFIER = "PlanetaryGearbox"
 
 TOL = 1e-6
 STEP = 1e-4
+FMI_WARNING = 1
 FMI_DISCARD = 2
 FMI_ERROR = 3
 RPM = 2.0 * math.pi / 60.0
@@ -808,6 +809,35 @@ def test_every_crack_gear_simulates(model, item):
     report(f"crack.gear = {item}", peak_sun_vy_mm_s=f"{1e3 * peak[0]:.3f}", peak_sensor_m_s2=f"{peak[1]:.1f}")
     assert np.all(np.isfinite(x))
     assert peak[0] < 0.1  # m/s: the healthy peak is ~5 mm/s
+
+
+def test_crack_the_constant_mesh_model_ignores_is_warned_of(model, run_cli):
+    """`mesh.model = constant` has no tooth-by-tooth stiffness, so a crack set
+    with it changes nothing: the FMU logs a warning that names the parameters
+    at initialisation, the CLI prints the same on stderr, and the cracked run
+    is the healthy one bit for bit."""
+    items = {"mesh.model": {"potential_energy": 1, "constant": 2}, "crack.gear": {"none": 1, "sun": 2}}
+
+    def run(mesh, crack):
+        g = Gearbox(model).init(values={"mesh.model": items["mesh.model"][mesh], "crack.gear": items["crack.gear"][crack]})
+        x = g.run(grid(0.0, 0.01, STEP), COMPARED)
+        g.free()
+        return x, [(c, m) for s, c, m in g.log if s == FMI_WARNING and "crack" in m]
+
+    x_cracked, warned = run("constant", "sun")
+    assert len(warned) == 1, warned
+    category, message = warned[0]
+    report("crack under mesh.model = constant", message=repr(message))
+    assert category == "logStatusWarning"
+    for words in ["crack.gear = sun", "crack.depth = 0.0018 m", "mesh.model = constant",
+                  "mesh.sun_planet_stiffness = 400000000 N/m", "no tooth-by-tooth variation"]:
+        assert words in message, f"{message!r} does not say {words!r}"
+    x_healthy, none = run("constant", "none")
+    assert none == [] and bits_equal(x_cracked, x_healthy)
+    assert run("potential_energy", "sun")[1] == []
+    # The CLI: the same words on stderr.
+    proc = run_cli("simulate", "--duration", "0.01", "--settle", "0", config='mesh.model = "constant"\ncrack.gear = "sun"\n')
+    assert f"warning: {message}" in proc.stderr.splitlines(), proc.stderr
 
 
 # ---------------------------------------------------------------------------
