@@ -346,8 +346,10 @@ impl Instance {
         let mut p = self.s.params.clone();
         p.operating_input_torque = self.s.inputs[0];
         p.operating_input_speed = self.s.inputs[1];
-        if let Some(tol) = self.s.tolerance {
-            p.simulation_tolerance = tol;
+        let (tolerance, note) = effective_tolerance(self.s.tolerance, p.simulation_tolerance);
+        p.simulation_tolerance = tolerance;
+        if let Some((status, note)) = note {
+            self.log(status, &note);
         }
         let mut sim = Simulation::new(&p).map_err(|e| e.to_string())?;
         let gears = crate::gear::GearSetStiffness::new(&p).map_err(|e| e.to_string())?;
@@ -965,6 +967,39 @@ fn get_option(d: &mut Decoder<'_>) -> Result<Option<f64>, DecodeError> {
 }
 
 /// Modal and characteristic frequencies at the initial operating point.
+/// The integrator's relative tolerance from the master's
+/// `fmi2SetupExperiment` tolerance and the parameter `simulation.tolerance`:
+/// the tighter of the two, so that a master's ordinary default (OMSimulator
+/// always passes 1e-4) can never make the FMU less accurate than the
+/// parameter asks; a tighter master tolerance is honoured. Whenever the two
+/// differ the message says which one is used: a warning when the master's is
+/// ignored, information when it tightens the parameter.
+fn effective_tolerance(master: Option<f64>, parameter: f64) -> (f64, Option<(Status, String)>) {
+    match master {
+        Some(m) if m > parameter => (
+            parameter,
+            Some((
+                Status::Warning,
+                format!(
+                    "fmi2SetupExperiment: the master's tolerance {m:e} is looser than \
+                     simulation.tolerance = {parameter:e}; the tighter one, {parameter:e}, is used"
+                ),
+            )),
+        ),
+        Some(m) if m < parameter => (
+            m,
+            Some((
+                Status::Ok,
+                format!(
+                    "fmi2SetupExperiment: the master's tolerance {m:e} is tighter than \
+                     simulation.tolerance = {parameter:e} and is used"
+                ),
+            )),
+        ),
+        _ => (parameter, None),
+    }
+}
+
 fn derive(p: &Params, gears: &crate::gear::GearSetStiffness) -> Result<Derived, String> {
     let sys = PlanetarySystem::new(p, gears).map_err(|e| e.to_string())?;
     let modal = modal_analysis(&sys).frequencies_hz;

@@ -137,11 +137,14 @@ pub fn model_description_xml(planets: usize) -> String {
             }
             Ok(())
         })?;
+        // The default experiment's tolerance is the parameter's default, so
+        // a master passing it back changes nothing.
+        let tolerance = fmt_real(crate::params::Params::default().simulation_tolerance);
         w.create_element("DefaultExperiment")
             .with_attributes([
                 ("startTime", "0"),
                 ("stopTime", "0.5"),
-                ("tolerance", "1e-6"),
+                ("tolerance", tolerance.as_str()),
                 ("stepSize", "1e-4"),
             ])
             .write_empty()?;
