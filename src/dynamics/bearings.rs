@@ -5,11 +5,23 @@
 //! angle, each loaded only while its approach exceeds half the diametral
 //! clearance, Q = K δ^{3/2} with the ball's centrifugal force at the current
 //! cage speed on the outer race. Load zone, stiffness and anisotropy follow
-//! any load and speed by themselves; nothing is linearised about a start.
+//! any load and speed by themselves; nothing is linearised about a start
+//! (`bearing.model = hertz`, the default).
 //!
 //! Damping follows the contact: c = 2ζ √(m k) with k the bearing's current
 //! tangent stiffness (the mean of its principal values), so a ring floating
 //! in its clearance is undamped, as it is unsprung.
+//!
+//! `bearing.model = linearised` replaces the ball law by its tangent about a
+//! displacement u₀ (the operating point's static equilibrium, see
+//! [`super::DynamicModel::linearise_bearings`]):
+//! F(u, cage) = F(u₀, cage) + K_t(u₀, cage)(u − u₀), damping from K_t(u₀, cage).
+//! The balls still roll through the load zone, so the linear time-varying
+//! system keeps the ball-pass variation of force and stiffness (the same
+//! parametric excitation); only the Hertzian dependence on the vibration's
+//! own displacement is gone. It is the small-signal model the paper's modal
+//! analysis describes (with the full anisotropic tangent rather than its
+//! isotropic mean), and measures how nonlinear an operating point is.
 
 use crate::bearing::{BallBearing, BallSetContact};
 use crate::params::Params;
@@ -35,6 +47,12 @@ pub enum SupportLaw {
     Linear(f64),
     /// `bearing.model = hertz`.
     Hertz(BallContact),
+    /// `bearing.model = linearised`: the ball law's tangent about the
+    /// displacement `about` [m] (see the module doc).
+    Linearised {
+        contact: BallContact,
+        about: [f64; 2],
+    },
 }
 
 /// A support's response at one displacement.
@@ -79,29 +97,62 @@ impl SupportLaw {
                 stiffness: [*k, 0.0, 0.0, *k],
                 ..SupportState::default()
             },
-            SupportLaw::Hertz(b) => {
-                let cage = b.ratio * kin.angle;
-                let centrifugal = b.bearing.centrifugal_force(b.ratio * kin.rate);
-                let s = b
-                    .bearing
-                    .ball_set_state(&b.contact, x, y, cage, centrifugal);
-                SupportState {
-                    force: [s.force.x, s.force.y],
-                    stiffness: [
-                        s.stiffness[(0, 0)],
-                        s.stiffness[(0, 1)],
-                        s.stiffness[(1, 0)],
-                        s.stiffness[(1, 1)],
-                    ],
-                    loaded_balls: s.loaded_balls,
-                    max_ball_load: s.max_ball_load,
+            SupportLaw::Hertz(b) => b.state(kin, x, y),
+            SupportLaw::Linearised { contact, about } => {
+                // Force, tangent and balls of the law at u₀ and the current
+                // cage angle; the force then follows the tangent. The balls
+                // reported are those of u₀.
+                let mut s = contact.state(kin, about[0], about[1]);
+                let (dx, dy) = (x - about[0], y - about[1]);
+                let k = s.stiffness;
+                s.force[0] += k[0] * dx + k[1] * dy;
+                s.force[1] += k[2] * dx + k[3] * dy;
+                s
+            }
+        }
+    }
+
+    /// This law linearised about the displacement `about` [m]: a ball law
+    /// becomes its tangent there; a linear spring already is one.
+    pub fn linearised(&self, about: [f64; 2]) -> SupportLaw {
+        match self {
+            SupportLaw::Linear(k) => SupportLaw::Linear(*k),
+            SupportLaw::Hertz(contact) | SupportLaw::Linearised { contact, .. } => {
+                SupportLaw::Linearised {
+                    contact: contact.clone(),
+                    about,
                 }
             }
         }
     }
 }
 
-/// The force laws of the carrier, planet and sun bearings.
+impl BallContact {
+    /// The ball set at the displacement `(x, y)` [m], the cage angle of the
+    /// kinematics and the centrifugal force of the current cage speed.
+    fn state(&self, kin: &Kinematics, x: f64, y: f64) -> SupportState {
+        let cage = self.ratio * kin.angle;
+        let centrifugal = self.bearing.centrifugal_force(self.ratio * kin.rate);
+        let s = self
+            .bearing
+            .ball_set_state(&self.contact, x, y, cage, centrifugal);
+        SupportState {
+            force: [s.force.x, s.force.y],
+            stiffness: [
+                s.stiffness[(0, 0)],
+                s.stiffness[(0, 1)],
+                s.stiffness[(1, 0)],
+                s.stiffness[(1, 1)],
+            ],
+            loaded_balls: s.loaded_balls,
+            max_ball_load: s.max_ball_load,
+        }
+    }
+}
+
+/// The force laws of the carrier, planet and sun bearings: the ball laws for
+/// `hertz` and for `linearised` (whose linearisation point, the static
+/// equilibrium, needs the laws themselves first).
 pub fn support_laws(p: &Params, sys: &PlanetarySystem) -> [SupportLaw; 3] {
     use crate::params::BearingModel;
     if p.bearing_model == BearingModel::Constant {
@@ -138,4 +189,71 @@ pub fn support_laws(p: &Params, sys: &PlanetarySystem) -> [SupportLaw; 3] {
         law(Support::Planet),
         law(Support::Sun),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gear::GearSetStiffness;
+
+    /// The planet bearing's ball law of the defaults.
+    fn planet_law() -> SupportLaw {
+        let p = Params::default();
+        let gears = GearSetStiffness::new(&p).unwrap();
+        let sys = PlanetarySystem::new(&p, &gears).unwrap();
+        let [_, planet, _] = support_laws(&p, &sys);
+        planet
+    }
+
+    #[test]
+    fn the_linearised_law_is_the_ball_laws_tangent_at_its_point() {
+        let law = planet_law();
+        let kin = Kinematics {
+            angle: 0.37,
+            rate: 80.0,
+            acceleration: 0.0,
+        };
+        // The static deflection under the default's pin load (radial 35 N,
+        // tangential 465 N): a few balls loaded, none so close to the load
+        // zone's edge that 0.2 µm moves it across (the ratio below).
+        let SupportLaw::Hertz(ball) = &law else {
+            panic!("the defaults' bearings are ball bearings")
+        };
+        let u = ball
+            .bearing
+            .static_displacement(
+                nalgebra::Vector2::new(-35.0, -465.0),
+                ball.ratio * kin.angle,
+                ball.bearing.centrifugal_force(ball.ratio * kin.rate),
+            )
+            .unwrap();
+        let about = [u.x, u.y];
+        let lin = law.linearised(about);
+        let at_point = law.state(&kin, about[0], about[1]);
+        assert!(at_point.loaded_balls >= 3, "{at_point:?}");
+        assert_eq!(lin.state(&kin, about[0], about[1]), at_point);
+        for direction in [[1.0, 0.0], [0.0, 1.0], [0.6, -0.8]] {
+            let at = |h: f64| {
+                let (x, y) = (about[0] + h * direction[0], about[1] + h * direction[1]);
+                (law.state(&kin, x, y), lin.state(&kin, x, y))
+            };
+            // Affine: the force moves by the tangent at u₀, which it keeps.
+            let (_, a) = at(1e-7);
+            let (_, b) = at(2e-7);
+            let (_, c) = at(0.0);
+            for i in 0..2 {
+                let second = b.force[i] - 2.0 * a.force[i] + c.force[i];
+                assert!(second.abs() < 1e-12 * c.force[i].abs().max(1.0));
+            }
+            assert_eq!(a.stiffness, c.stiffness);
+            // The ball law departs from it at second order: halving the
+            // offset quarters the difference.
+            let gap = |h: f64| {
+                let (nl, l) = at(h);
+                (nl.force[0] - l.force[0]).hypot(nl.force[1] - l.force[1])
+            };
+            let ratio = gap(1e-7) / gap(0.5e-7);
+            assert!((ratio - 4.0).abs() < 0.1, "{direction:?}: ratio {ratio}");
+        }
+    }
 }

@@ -96,8 +96,9 @@ pub struct DynamicModel {
     backlash: [f64; 2],
     /// Mesh damping coefficients, sun–planet and ring–planet [N·s/m].
     mesh_damping: [f64; 2],
-    /// Force law of the planet bearings (pin in the planet, carrier frame).
-    planet_bearing: SupportLaw,
+    /// Force law of each planet's bearing (pin in the planet, carrier frame):
+    /// one per planet, since a linearised law has each planet's own point.
+    planet_bearings: Vec<SupportLaw>,
     /// Force laws of carrier, ring (its mount) and sun supports, housing frame.
     central_support: [SupportLaw; 3],
     /// 2ζ√m of a planet and of carrier, ring and sun: the support damping
@@ -158,7 +159,7 @@ impl DynamicModel {
             inv_mass: m.iter().map(|x| 1.0 / x).collect(),
             phase_trig,
             mesh_damping: damping.mesh,
-            planet_bearing: planet_law,
+            planet_bearings: vec![planet_law; system.planets.len()],
             central_support: [
                 carrier_law,
                 SupportLaw::Linear(system.supports[1].translational),
@@ -193,7 +194,7 @@ impl DynamicModel {
         };
         let sys = &self.system;
         let mut d = [[0.0; 2]; 3];
-        if p.bearing_model == crate::params::BearingModel::Hertz {
+        if p.bearing_model != crate::params::BearingModel::Constant {
             for (slot, op) in d
                 .iter_mut()
                 .zip(operating_points(&p, &sys.geometry, &sys.bodies))
@@ -407,7 +408,7 @@ impl DynamicModel {
         for (n, planet) in self.system.planets.iter().enumerate() {
             let (dr, dt) = (planet.bearing_radial.of(q), planet.bearing_tangential.of(q));
             let (vr, vt) = (planet.bearing_radial.of(v), planet.bearing_tangential.of(v));
-            let state = self.planet_bearing.state(kin, dr, dt);
+            let state = self.planet_bearings[n].state(kin, dr, dt);
             let c = self.planet_damping_scale * state.mean_stiffness().sqrt();
             let fr = state.force[0] + c * vr;
             let ft = state.force[1] + c * vt;
@@ -567,6 +568,42 @@ impl DynamicModel {
                 e.iterations
             ))
         })
+    }
+
+    /// Replaces every ball law by its tangent about the operating point's
+    /// static equilibrium (`bearing.model = linearised`, see
+    /// [`super::bearings`]) at the relative rate `rate` and input torque
+    /// `input_torque`, with the mean mesh stiffnesses and no transmission
+    /// error: the equilibrium the vibration oscillates about, the same at any
+    /// instant of the mesh cycle (a snapshot of the instantaneous stiffness
+    /// and transmission error would give each planet a different point and
+    /// break the planets' cyclic symmetry, adding mesh harmonics the
+    /// nonlinear model does not have).
+    ///
+    /// The sun and carrier bearings are linearised about their housing-frame
+    /// displacement under the weights, which stays put as the carrier turns.
+    /// The planets' bearings are linearised about their deflection without the
+    /// weights: in the carrier frame the weights turn, and move each planet's
+    /// deflection once per carrier revolution about that one.
+    pub fn linearise_bearings(&mut self, rate: f64, input_torque: f64) -> Result<(), ModelError> {
+        let weighed = self.static_equilibrium(rate, input_torque, Stiffness::Mean)?;
+        let weightless = DynamicModel {
+            weight: [[0.0; 2]; 3],
+            ..self.clone()
+        }
+        .static_equilibrium(rate, input_torque, Stiffness::Mean)?;
+        for (law, planet) in self.planet_bearings.iter_mut().zip(&self.system.planets) {
+            *law = law.linearised([
+                planet.bearing_radial.of(&weightless),
+                planet.bearing_tangential.of(&weightless),
+            ]);
+        }
+        // The static solve's carrier angle is 0: the carrier frame is the housing's.
+        for (law, central) in self.central_support.iter_mut().zip(Central::ALL) {
+            let i = central.offset();
+            *law = law.linearised([weighed[i], weighed[i + 1]]);
+        }
+        Ok(())
     }
 
     /// Projects the rigid-body motion out of a state vector (q or q').

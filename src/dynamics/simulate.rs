@@ -11,7 +11,7 @@ use super::codec::{DecodeError, Decoder, Encoder};
 use super::integrator::{Dopri5, IntegrationError};
 use super::model::{DynamicModel, Inputs, Kinematics, Probe, Stiffness};
 use super::outputs::{evaluate_outputs, OutputInputs};
-use crate::params::Params;
+use crate::params::{BearingModel, Params};
 use crate::system::SystemError;
 
 /// Why a simulation failed.
@@ -164,11 +164,17 @@ impl Simulation {
     /// Starts at t = 0 from the static equilibrium at the parameters'
     /// operating point (input speed and torque), with the stiffness and
     /// transmission error of t = 0, so the first accelerations are zero.
+    /// With `bearing.model = linearised` the bearings are first linearised
+    /// about the operating point ([`DynamicModel::linearise_bearings`]).
     pub fn new(p: &Params) -> Result<Simulation, SimulationError> {
-        let model = DynamicModel::new(p)?;
+        let mut model = DynamicModel::new(p)?;
         let n = model.dofs();
         let rate = model.relative_rate(p.operating_input_speed);
         let torque = p.operating_input_torque;
+        if p.bearing_model == BearingModel::Linearised {
+            // The linearised run then starts from its own equilibrium.
+            model.linearise_bearings(rate, torque)?;
+        }
         let mut q0 = model.static_equilibrium(rate, torque, Stiffness::Instantaneous)?;
         model.remove_rigid(&mut q0);
         let scale = q0.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-9);

@@ -49,7 +49,7 @@ choice_enum! {
 
 choice_enum! {
     /// How the bearing stiffness is modelled.
-    BearingModel { Hertz = "hertz", Constant = "constant" }
+    BearingModel { Hertz = "hertz", Constant = "constant", Linearised = "linearised" }
 }
 
 choice_enum! {

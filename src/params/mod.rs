@@ -341,7 +341,7 @@ define_params! {
     mesh_ring_planet_backlash: f64 = 125e-6, "mesh.ring_planet_backlash", "m", [0.0, 1e-3],
         "Normal backlash of each ring–planet mesh along its line of action (default as the sun–planet mesh's)";
     bearing_model: BearingModel = BearingModel::Hertz, "bearing.model", "1", [0, 0],
-        "Bearing stiffness model: hertz (ball contacts evaluated ball by ball) or constant";
+        "Bearing stiffness model: hertz (ball contacts evaluated ball by ball), constant, or linearised (the ball law's tangent about the operating point's static equilibrium, ball passes kept: the small-signal model the modal analysis describes, to measure how nonlinear an operating point is)";
     sun_bearing_stiffness: f64 = 1.0e8, "sun.bearing_stiffness", "N/m", [0.0, 1e12],
         "Radial support stiffness of the sun used when bearing.model = constant";
     planet_bearing_stiffness: f64 = 1.0e8, "planet.bearing_stiffness", "N/m", [1e3, 1e12],

@@ -226,9 +226,9 @@ pub struct PlanetarySystem {
 impl PlanetarySystem {
     /// Builds the system from the parameters and the gear set's tables.
     ///
-    /// Bearing supports (bearing.model = hertz) are each bearing's radial
-    /// stiffness along its static load, averaged over a ball passage; the
-    /// modal model uses it as an isotropic support.
+    /// Bearing supports (bearing.model = hertz or linearised) are each
+    /// bearing's radial stiffness along its static load, averaged over a ball
+    /// passage; the modal model uses it as an isotropic support.
     pub fn new(p: &Params, gears: &GearSetStiffness) -> Result<PlanetarySystem, SystemError> {
         let g = gears.geometry.clone();
         let bodies = Bodies::new(p, &g);
