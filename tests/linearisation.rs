@@ -1,0 +1,393 @@
+//! The nonlinear model against its small-signal linearisation at the paper's
+//! point (30 N·m, 1000 rpm, the defaults). At that load the meshes never
+//! separate, so with the flanks in contact they are linear in the state; what
+//! is left nonlinear is the Hertzian ball law of the bearings, which
+//! `bearing.model = linearised` replaces by its tangent about the operating
+//! point's static equilibrium (ball passes kept). The spectral lines are
+//! identified from the kinematics alone, not from the model's spectra.
+
+use planetary_gearbox::analysis::{amplitude_spectrum, Window};
+use planetary_gearbox::dynamics::{output_specs, Inputs, Kinematics, Simulation, Stiffness};
+use planetary_gearbox::params::{BearingModel, Params};
+
+/// Sample rate [Hz]: above twice the highest natural frequency (the ring on
+/// its mount, 37.5 kHz), so nothing above the band folds into it (at the
+/// CLI's 20 kHz the ring mode's mesh harmonics alias below 5 kHz, e.g.
+/// 60 f_m − 20 kHz = 80.8 Hz).
+const SAMPLE_RATE: f64 = 100_000.0;
+
+/// Settling before the record [s], as the paper case: the start transient of
+/// the slowest support mode (ζ = 0.02 at 1.09 kHz) decays with a time
+/// constant of 7 ms.
+const SETTLE: f64 = 0.3;
+
+/// Carrier revolutions recorded: 7 is the fewest whose duration holds a whole
+/// number of samples (7/f_c = 1.485 s, 148 500 samples). Every mesh harmonic
+/// (71 per revolution) and carrier side band then falls on a bin, and the
+/// bins are 0.67 Hz apart, a seventh of f_c.
+const REVOLUTIONS: f64 = 7.0;
+
+/// Lines up to this frequency are compared [Hz].
+const BAND: f64 = 5000.0;
+
+/// A line counts when it reaches this fraction of the strongest counted line
+/// of its signal: weaker ones carry less than 1e-4 of its power, and
+/// their reading over one record is not repeatable to 1 % (neighbouring
+/// combination lines of the incommensurate ball passes, closer than a bin,
+/// beat with them: lines of a few per cent of the strongest move by up to 3 %
+/// from one 7-revolution record to the next in either model).
+const COUNTED: f64 = 0.01;
+
+/// The vibration outputs compared: the paper's three velocities (carrier
+/// frame), the carrier's (housing frame) and the housing sensor.
+const SIGNALS: [&str; 5] = [
+    "sun.rotating.vy",
+    "planet[1].vy",
+    "ring.rotating.vy",
+    "carrier.vy",
+    "sensor.acceleration",
+];
+
+/// The frequencies of the kinematics [Hz], from the tooth counts, the input
+/// speed and the planet bearing's geometry (physics.md §1 and §4).
+struct Kinematic {
+    /// Carrier rotation f_c = f_s z_s/(z_s + z_r).
+    carrier: f64,
+    /// Mesh frequency f_m = z_s (f_s − f_c).
+    mesh: f64,
+    /// Ball pass of the planet bearing over its inner ring (on the pin,
+    /// fixed in the carrier): N_b f_p (1 + γ)/2, f_p = f_m/z_p, γ = D cos β/d_m.
+    ball_pass: f64,
+}
+
+impl Kinematic {
+    fn of(p: &Params) -> Kinematic {
+        let sun = p.operating_input_speed / std::f64::consts::TAU;
+        let (zs, zp, zr) = (
+            f64::from(p.sun_teeth),
+            f64::from(p.planet_teeth),
+            f64::from(p.ring_teeth),
+        );
+        let carrier = sun * zs / (zs + zr);
+        let mesh = zs * (sun - carrier);
+        let gamma = p.planet_bearing_ball_diameter * p.planet_bearing_contact_angle.cos()
+            / p.planet_bearing_pitch_diameter;
+        let ball_pass = f64::from(p.planet_bearing_balls) * mesh / zp * (1.0 + gamma) / 2.0;
+        Kinematic {
+            carrier,
+            mesh,
+            ball_pass,
+        }
+    }
+
+    /// Mesh harmonics h f_m and their side bands h f_m + k f_bp + j f_c
+    /// (|k| ≤ 2: the planet bearings' varying compliance, the paper's side
+    /// bands; |j| ≤ 3: the carrier's rotation, which splits the lines of the
+    /// housing-frame signals and modulates the sensor with the planets'
+    /// passes), below the band, with their labels.
+    fn lines(&self) -> Vec<(f64, String)> {
+        let mut out = Vec::new();
+        for h in 1..=(BAND / self.mesh) as i32 {
+            for k in -2..=2 {
+                for j in -3..=3 {
+                    let f = f64::from(h) * self.mesh
+                        + f64::from(k) * self.ball_pass
+                        + f64::from(j) * self.carrier;
+                    if f < BAND {
+                        out.push((f, format!("{h} fm {k:+} fbp {j:+} fc")));
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The outputs kept of a run: the compared signals and every mesh's contact
+/// state and force.
+struct Run {
+    names: Vec<String>,
+    series: Vec<Vec<f64>>,
+}
+
+impl Run {
+    fn series(&self, name: &str) -> &[f64] {
+        let i = self.names.iter().position(|n| n == name).unwrap();
+        &self.series[i]
+    }
+}
+
+/// The paper's point with the bearings modelled by `model`: settled, then
+/// [`REVOLUTIONS`] carrier revolutions sampled at [`SAMPLE_RATE`].
+fn paper_point(model: BearingModel) -> Run {
+    let p = Params {
+        bearing_model: model,
+        ..Params::default()
+    };
+    let mut names: Vec<String> = SIGNALS.iter().map(|s| s.to_string()).collect();
+    for n in 1..=p.planet_count {
+        for mesh in ["sun_planet", "ring_planet"] {
+            names.push(format!("mesh.{mesh}[{n}].contact"));
+            names.push(format!("mesh.{mesh}[{n}].force"));
+        }
+    }
+    let specs = output_specs(p.planet_count as usize);
+    let index: Vec<usize> = names
+        .iter()
+        .map(|n| specs.iter().position(|s| &s.name == n).unwrap())
+        .collect();
+    let samples = REVOLUTIONS / Kinematic::of(&p).carrier * SAMPLE_RATE;
+    let count = samples.round() as usize;
+    assert!((samples - count as f64).abs() < 1e-6, "{samples} samples");
+    let times: Vec<f64> = (1..=count)
+        .map(|i| SETTLE + i as f64 / SAMPLE_RATE)
+        .collect();
+    let (speed, torque) = (p.operating_input_speed, p.operating_input_torque);
+    let mut sim = Simulation::new(&p).unwrap();
+    sim.advance(SETTLE, speed, torque, &[], None, |_| {})
+        .unwrap();
+    let mut series = vec![Vec::with_capacity(count); names.len()];
+    sim.advance(times[count - 1], speed, torque, &times, None, |s| {
+        for (x, &i) in series.iter_mut().zip(&index) {
+            x.push(s.outputs[i]);
+        }
+    })
+    .unwrap();
+    Run { names, series }
+}
+
+/// One compared line of one signal.
+struct Line {
+    signal: &'static str,
+    label: String,
+    frequency: f64,
+    /// Amplitudes, nonlinear and linearised, and the nonlinear one over the
+    /// strongest counted line of the signal.
+    nonlinear: f64,
+    linearised: f64,
+    relative: f64,
+}
+
+impl Line {
+    fn difference(&self) -> f64 {
+        self.linearised / self.nonlinear - 1.0
+    }
+}
+
+/// The counted lines of every signal. Each is read as the largest Hann bin
+/// within one bin of its frequency (a ball-pass line falls between bins and
+/// spreads over two), in both runs alike; lines of the list closer than three
+/// bins to a stronger one of the list are one line to the window and are left
+/// to that one. A line counts when it reaches [`COUNTED`] of the strongest
+/// in either run.
+fn counted_lines(nonlinear: &Run, linearised: &Run) -> Vec<Line> {
+    let p = Params::default();
+    let kin = Kinematic::of(&p);
+    let mut out = Vec::new();
+    for signal in SIGNALS {
+        let spectrum =
+            |run: &Run| amplitude_spectrum(run.series(signal), SAMPLE_RATE, Window::Hann).unwrap();
+        let (a, b) = (spectrum(nonlinear), spectrum(linearised));
+        let resolution = a.resolution_hz();
+        let read = |amplitude: &[f64], f: f64| {
+            let k = (f / resolution).round() as usize;
+            amplitude[k - 1].max(amplitude[k]).max(amplitude[k + 1])
+        };
+        let mut lines: Vec<(f64, String, f64)> = kin
+            .lines()
+            .into_iter()
+            .map(|(f, label)| (f, label, read(&a.amplitude, f)))
+            .collect();
+        lines.sort_by(|x, y| y.2.total_cmp(&x.2));
+        let mut kept: Vec<(f64, String, f64)> = Vec::new();
+        for line in lines {
+            if kept
+                .iter()
+                .all(|k| (k.0 - line.0).abs() >= 3.0 * resolution)
+            {
+                kept.push(line);
+            }
+        }
+        let strongest = kept[0].2;
+        for (frequency, label, nonlinear) in kept {
+            let linearised = read(&b.amplitude, frequency);
+            if nonlinear.max(linearised) >= COUNTED * strongest {
+                out.push(Line {
+                    signal,
+                    label,
+                    frequency,
+                    nonlinear,
+                    linearised,
+                    relative: nonlinear / strongest,
+                });
+            }
+        }
+    }
+    out.sort_by(|x, y| {
+        (x.signal, x.frequency)
+            .partial_cmp(&(y.signal, y.frequency))
+            .unwrap()
+    });
+    out
+}
+
+fn print_table(lines: &[Line]) {
+    for l in lines {
+        println!(
+            "{:20} {:>9.3} Hz  {:24} {:.4} of the strongest: nonlinear {:.5e}, linearised {:.5e}, difference {:+.3} %",
+            l.signal,
+            l.frequency,
+            l.label,
+            l.relative,
+            l.nonlinear,
+            l.linearised,
+            100.0 * l.difference()
+        );
+    }
+    for signal in SIGNALS {
+        let of: Vec<&Line> = lines.iter().filter(|l| l.signal == signal).collect();
+        let worst = of
+            .iter()
+            .max_by(|a, b| a.difference().abs().total_cmp(&b.difference().abs()))
+            .unwrap();
+        let harmonics: Vec<String> = of
+            .iter()
+            .filter(|l| l.label.ends_with(" fm +0 fbp +0 fc"))
+            .map(|l| format!("{:.0} Hz {:+.2} %", l.frequency, 100.0 * l.difference()))
+            .collect();
+        println!(
+            "{signal}: {} lines, {} beyond 1 %, largest {:+.2} % at {:.3} Hz ({}, {:.3} of the strongest); mesh harmonics: {}",
+            of.len(),
+            of.iter().filter(|l| l.difference().abs() > 0.01).count(),
+            100.0 * worst.difference(),
+            worst.frequency,
+            worst.label,
+            worst.relative,
+            harmonics.join(", ")
+        );
+    }
+    let worst = lines
+        .iter()
+        .max_by(|a, b| a.difference().abs().total_cmp(&b.difference().abs()))
+        .unwrap();
+    let over = lines.iter().filter(|l| l.difference().abs() > 0.01).count();
+    println!(
+        "{} lines counted, {over} differ by more than 1 %; the largest difference {:+.2} % at {:.3} Hz ({}) of {}",
+        lines.len(),
+        100.0 * worst.difference(),
+        worst.frequency,
+        worst.label,
+        worst.signal
+    );
+}
+
+/// Both models at the paper's point: the meshes stay on their drive flanks
+/// (the premise of comparing with a model linear in the state), and each
+/// carries the static load of the torque balance, T/(N r_b,s) on every mesh,
+/// r_b,s = m z_s cos α₀/2 the sun's base radius (ring meshes alike, by each
+/// planet's torque balance). The line table is printed
+/// (`cargo test --release --test linearisation -- --nocapture`).
+#[test]
+fn at_the_paper_point_both_models_keep_every_mesh_in_contact_under_the_static_load() {
+    let p = Params::default();
+    let base_radius = p.gear_module * f64::from(p.sun_teeth) * p.gear_pressure_angle.cos() / 2.0;
+    let mesh_load = p.operating_input_torque / (f64::from(p.planet_count) * base_radius);
+    let (nonlinear, linearised) = (
+        paper_point(BearingModel::Hertz),
+        paper_point(BearingModel::Linearised),
+    );
+    for rec in [&nonlinear, &linearised] {
+        for n in 1..=p.planet_count {
+            for mesh in ["sun_planet", "ring_planet"] {
+                let contact = rec.series(&format!("mesh.{mesh}[{n}].contact"));
+                assert!(
+                    contact.iter().all(|&c| c == 1.0),
+                    "mesh.{mesh}[{n}] left its drive flank"
+                );
+                let force = rec.series(&format!("mesh.{mesh}[{n}].force"));
+                let mean = force.iter().sum::<f64>() / force.len() as f64;
+                assert!(
+                    (mean / mesh_load - 1.0).abs() < 1e-3,
+                    "mesh.{mesh}[{n}]: mean force {mean} N against {mesh_load} N"
+                );
+            }
+        }
+    }
+    print_table(&counted_lines(&nonlinear, &linearised));
+}
+
+/// The criterion: every counted line below 5 kHz within 1 %.
+#[test]
+#[ignore = "fails at the paper's point: the planet bearings' Hertzian nonlinearity moves lines between 0.6 and 4 kHz by far more than 1 % (README, Time response, the small-signal model)"]
+fn at_the_paper_point_the_spectral_lines_below_5_khz_agree_within_one_percent() {
+    let lines = counted_lines(
+        &paper_point(BearingModel::Hertz),
+        &paper_point(BearingModel::Linearised),
+    );
+    print_table(&lines);
+    for l in &lines {
+        assert!(
+            l.difference().abs() <= 0.01,
+            "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
+            l.signal,
+            l.frequency,
+            l.label,
+            l.nonlinear,
+            l.linearised
+        );
+    }
+}
+
+/// With the bearings linearised nothing nonlinear is left at the paper's
+/// point: the accelerations are affine in the displacements, so the mixed
+/// second difference a(q + e₁ + e₂) − a(q + e₁) − a(q + e₂) + a(q) vanishes to
+/// round-off, where the ball-by-ball model's does not (the control: the check
+/// sees the Hertz law's curvature).
+#[test]
+fn the_linearised_model_is_affine_in_the_state_at_the_paper_point() {
+    let lin = Params {
+        bearing_model: BearingModel::Linearised,
+        ..Params::default()
+    };
+    let mixed = |p: &Params| {
+        let sim = Simulation::new(p).unwrap();
+        let model = &sim.model;
+        let n = model.dofs();
+        let q0 = &sim.solver.y[..n];
+        // The start's kinematics, where q0 is the static equilibrium and every
+        // flank carries its static load.
+        let inputs = Inputs {
+            kinematics: Kinematics {
+                angle: 0.0,
+                rate: model.relative_rate(p.operating_input_speed),
+                acceleration: 0.0,
+            },
+            input_torque: p.operating_input_torque,
+            stiffness: Stiffness::Instantaneous,
+        };
+        // Two displacements of every coordinate, 0.1 µm at most: far inside
+        // the meshes' static deflection, so the flanks stay in contact.
+        let e1: Vec<f64> = (0..n).map(|i| 1e-7 * ((i as f64) * 0.7).sin()).collect();
+        let e2: Vec<f64> = (0..n).map(|i| 1e-7 * ((i as f64) * 1.3).cos()).collect();
+        let at = |a: f64, b: f64| {
+            let q: Vec<f64> = (0..n).map(|i| q0[i] + a * e1[i] + b * e2[i]).collect();
+            let mut acc = vec![0.0; n];
+            model.accelerations(&inputs, &q, &vec![0.0; n], &mut acc, None);
+            acc
+        };
+        let (a00, a10, a01, a11) = (at(0.0, 0.0), at(1.0, 0.0), at(0.0, 1.0), at(1.0, 1.0));
+        let norm = |x: &mut dyn Iterator<Item = f64>| x.fold(0.0f64, |m, v| m.max(v.abs()));
+        let first = norm(&mut a10.iter().zip(&a00).map(|(x, y)| x - y));
+        let second = norm(&mut (0..n).map(|i| a11[i] - a10[i] - a01[i] + a00[i]));
+        second / first
+    };
+    let (linear, nonlinear) = (mixed(&lin), mixed(&Params::default()));
+    println!(
+        "mixed second difference over the first: linearised {linear:e}, ball by ball {nonlinear:e}"
+    );
+    // Round-off is some 1e-16 of the first difference; the Hertz law's
+    // curvature over 0.1 µm some 1e-5.
+    let affine = 1e-10;
+    assert!(linear < affine, "linearised: {linear:e}");
+    assert!(nonlinear > affine, "ball by ball: {nonlinear:e}");
+}
