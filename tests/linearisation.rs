@@ -391,3 +391,31 @@ fn the_linearised_model_is_affine_in_the_state_at_the_paper_point() {
     assert!(linear < affine, "linearised: {linear:e}");
     assert!(nonlinear > affine, "ball by ball: {nonlinear:e}");
 }
+
+/// The linearisation is made from the parameters when a simulation is built,
+/// so a state saved from a linearised run and loaded into a fresh simulation
+/// of the same parameters (what fmi2DeSerializeFMUstate does) continues
+/// bit for bit.
+#[test]
+fn a_saved_linearised_run_continues_bit_identically_in_a_fresh_simulation() {
+    use planetary_gearbox::dynamics::codec::{Decoder, Encoder};
+    let p = Params {
+        bearing_model: BearingModel::Linearised,
+        ..Params::default()
+    };
+    let (speed, torque) = (p.operating_input_speed, p.operating_input_torque);
+    let mut original = Simulation::new(&p).unwrap();
+    original
+        .advance(0.01, speed, torque, &[], None, |_| {})
+        .unwrap();
+    let mut saved = Encoder::default();
+    original.save(&mut saved);
+    let mut restored = Simulation::new(&p).unwrap();
+    let mut d = Decoder::new(&saved.bytes);
+    restored.load(&mut d).unwrap();
+    d.finished().unwrap();
+    for sim in [&mut original, &mut restored] {
+        sim.advance(0.02, speed, torque, &[], None, |_| {}).unwrap();
+    }
+    assert_eq!(original.current_outputs(), restored.current_outputs());
+}
