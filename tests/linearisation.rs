@@ -8,7 +8,7 @@
 
 use planetary_gearbox::analysis::{amplitude_spectrum, Window};
 use planetary_gearbox::dynamics::{output_specs, Inputs, Kinematics, Simulation, Stiffness};
-use planetary_gearbox::params::{BearingModel, Params};
+use planetary_gearbox::params::{BearingModel, MeshModel, Params};
 
 /// Sample rate [Hz]: above twice the highest natural frequency (the ring on
 /// its mount, 37.5 kHz), so nothing above the band folds into it (at the
@@ -103,8 +103,8 @@ impl Kinematic {
     }
 }
 
-/// The outputs kept of a run: the compared signals and every mesh's contact
-/// state and force.
+/// The outputs kept of a run: the compared signals, every mesh's contact
+/// state and force and every planet bearing's force.
 struct Run {
     names: Vec<String>,
     series: Vec<Vec<f64>>,
@@ -117,18 +117,47 @@ impl Run {
     }
 }
 
-/// The paper's point with the bearings modelled by `model`: settled, then
-/// [`REVOLUTIONS`] carrier revolutions sampled at [`SAMPLE_RATE`].
+/// The largest half range of a planet bearing's load |F| over the record,
+/// relative to its mean: how far the vibration moves the bearings from their
+/// operating point.
+fn load_swing(p: &Params, run: &Run) -> f64 {
+    (1..=p.planet_count)
+        .map(|n| {
+            let (fx, fy) = (
+                run.series(&format!("bearing.planet[{n}].fx")),
+                run.series(&format!("bearing.planet[{n}].fy")),
+            );
+            let load: Vec<f64> = fx.iter().zip(fy).map(|(x, y)| x.hypot(*y)).collect();
+            let mean = load.iter().sum::<f64>() / load.len() as f64;
+            let (lo, hi) = load
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+                    (l.min(x), h.max(x))
+                });
+            (hi - lo) / (2.0 * mean)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The paper's point with the bearings modelled by `model`.
 fn paper_point(model: BearingModel) -> Run {
-    let p = Params {
+    record(&Params {
         bearing_model: model,
         ..Params::default()
-    };
+    })
+}
+
+/// A run of `p`: settled, then [`REVOLUTIONS`] carrier revolutions sampled at
+/// [`SAMPLE_RATE`].
+fn record(p: &Params) -> Run {
     let mut names: Vec<String> = SIGNALS.iter().map(|s| s.to_string()).collect();
     for n in 1..=p.planet_count {
         for mesh in ["sun_planet", "ring_planet"] {
             names.push(format!("mesh.{mesh}[{n}].contact"));
             names.push(format!("mesh.{mesh}[{n}].force"));
+        }
+        for s in ["fx", "fy"] {
+            names.push(format!("bearing.planet[{n}].{s}"));
         }
     }
     let specs = output_specs(p.planet_count as usize);
@@ -136,14 +165,14 @@ fn paper_point(model: BearingModel) -> Run {
         .iter()
         .map(|n| specs.iter().position(|s| &s.name == n).unwrap())
         .collect();
-    let samples = REVOLUTIONS / Kinematic::of(&p).carrier * SAMPLE_RATE;
+    let samples = REVOLUTIONS / Kinematic::of(p).carrier * SAMPLE_RATE;
     let count = samples.round() as usize;
     assert!((samples - count as f64).abs() < 1e-6, "{samples} samples");
     let times: Vec<f64> = (1..=count)
         .map(|i| SETTLE + i as f64 / SAMPLE_RATE)
         .collect();
     let (speed, torque) = (p.operating_input_speed, p.operating_input_torque);
-    let mut sim = Simulation::new(&p).unwrap();
+    let mut sim = Simulation::new(p).unwrap();
     sim.advance(SETTLE, speed, torque, &[], None, |_| {})
         .unwrap();
     let mut series = vec![Vec::with_capacity(count); names.len()];
@@ -179,10 +208,9 @@ impl Line {
 /// spreads over two), in both runs alike; lines of the list closer than three
 /// bins to a stronger one of the list are one line to the window and are left
 /// to that one. A line counts when it reaches [`COUNTED`] of the strongest
-/// in either run.
-fn counted_lines(nonlinear: &Run, linearised: &Run) -> Vec<Line> {
-    let p = Params::default();
-    let kin = Kinematic::of(&p);
+/// in either run. `p` gives the kinematics (both runs at its speed).
+fn counted_lines(p: &Params, nonlinear: &Run, linearised: &Run) -> Vec<Line> {
+    let kin = Kinematic::of(p);
     let mut out = Vec::new();
     for signal in SIGNALS {
         let spectrum =
@@ -313,7 +341,12 @@ fn at_the_paper_point_both_models_keep_every_mesh_in_contact_under_the_static_lo
             }
         }
     }
-    print_table(&counted_lines(&nonlinear, &linearised));
+    print_table(&counted_lines(&p, &nonlinear, &linearised));
+    println!(
+        "planet-bearing load swing: nonlinear ±{:.2} %, linearised ±{:.2} %",
+        100.0 * load_swing(&p, &nonlinear),
+        100.0 * load_swing(&p, &linearised)
+    );
 }
 
 /// The criterion: every counted line below 5 kHz within 1 %.
@@ -321,6 +354,7 @@ fn at_the_paper_point_both_models_keep_every_mesh_in_contact_under_the_static_lo
 #[ignore = "fails at the paper's point: the planet bearings' Hertzian nonlinearity moves lines between 0.6 and 4 kHz by far more than 1 % (README, Time response, the small-signal model)"]
 fn at_the_paper_point_the_spectral_lines_below_5_khz_agree_within_one_percent() {
     let lines = counted_lines(
+        &Params::default(),
         &paper_point(BearingModel::Hertz),
         &paper_point(BearingModel::Linearised),
     );
@@ -418,4 +452,143 @@ fn a_saved_linearised_run_continues_bit_identically_in_a_fresh_simulation() {
         sim.advance(0.02, speed, torque, &[], None, |_| {}).unwrap();
     }
     assert_eq!(original.current_outputs(), restored.current_outputs());
+}
+
+/// The transmission-error amplitudes of the small-signal check [m]: the
+/// planet bearings' load swings by ±0.21 % and ±0.73 % (nonlinear model;
+/// ±9 % at 1 µm; the ball passes alone, without transmission error, swing it
+/// by ±0.04 %, ±0.11 % in the linearised model).
+const SMALL_TE: [f64; 2] = [0.02e-6, 0.08e-6];
+
+/// Both bearing models at the paper's speed and torque with constant mesh
+/// stiffness and the transmission error `te` [m] as the excitation, without
+/// gravity: the counted lines, and the load swing of each model.
+///
+/// Gravity is off because it is not a small perturbation here: the weights
+/// turn in the carrier frame and swing the planet bearings' operating point
+/// once per revolution (±3.0 % load swing at 0.05 µm with 9.81 m/s², ±0.47 %
+/// without), which the linearisation, made about the weightless deflection,
+/// holds still; with it 53 of 61 lines differ by more than 1 % at 0.05 µm.
+fn small_signal(te: f64) -> (Params, Vec<Line>, [f64; 2]) {
+    let p = Params {
+        mesh_model: MeshModel::Constant,
+        mesh_transmission_error: te,
+        operating_gravity: 0.0,
+        ..Params::default()
+    };
+    let (nonlinear, linearised) = std::thread::scope(|s| {
+        let nonlinear = s.spawn(|| record(&p));
+        let linearised = record(&Params {
+            bearing_model: BearingModel::Linearised,
+            ..p.clone()
+        });
+        (nonlinear.join().unwrap(), linearised)
+    });
+    let swing = [load_swing(&p, &nonlinear), load_swing(&p, &linearised)];
+    let lines = counted_lines(&p, &nonlinear, &linearised);
+    println!(
+        "transmission error {:.3} µm: planet-bearing load swing nonlinear ±{:.3} %, linearised ±{:.3} %",
+        te * 1e6,
+        100.0 * swing[0],
+        100.0 * swing[1]
+    );
+    print_table(&lines);
+    (p, lines, swing)
+}
+
+/// The lines of the transmission error's linear response: with constant mesh
+/// stiffness it excites f_m alone, which the ball passes and the carrier's
+/// rotation modulate (1 f_m + k f_bp + j f_c). The other counted lines are
+/// the ball passes' own response (e.g. 17 f_bp, 0.2 Hz from 6 f_m, the same
+/// without transmission error).
+fn driven(lines: &[Line]) -> Vec<&Line> {
+    lines
+        .iter()
+        .filter(|l| l.label.starts_with("1 fm "))
+        .collect()
+}
+
+fn largest(lines: &[&Line]) -> f64 {
+    lines
+        .iter()
+        .map(|l| l.difference().abs())
+        .fold(0.0, f64::max)
+}
+
+/// The limit case: with the perturbation small (load swing well under 1 %)
+/// the nonlinear model's response to the transmission error is its
+/// linearisation's. Every line of that response counted below 5 kHz agrees
+/// within 1 % at the smaller amplitude where it reaches a tenth of its
+/// signal's strongest line (measured: −0.03 to +0.09 %; the weaker side bands,
+/// 1 % of the strongest, sit among the ball passes' own lines, which the
+/// linearisation does not reproduce, and move by up to 1.1 %); the planet
+/// bearings' load swing is as small as intended in both models.
+#[test]
+fn with_a_small_transmission_error_the_driven_lines_agree_with_the_linearisation() {
+    let (_, lines, swing) = small_signal(SMALL_TE[0]);
+    assert!(swing[0] < 0.005 && swing[1] < 0.005, "load swing {swing:?}");
+    let driven: Vec<&Line> = driven(&lines)
+        .into_iter()
+        .filter(|l| l.relative >= 0.1)
+        .collect();
+    assert!(driven.len() >= 5, "{} driven lines", driven.len());
+    println!(
+        "{} driven lines, largest difference {:.3} %",
+        driven.len(),
+        100.0 * largest(&driven)
+    );
+    for l in &driven {
+        assert!(
+            l.difference().abs() <= 0.01,
+            "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
+            l.signal,
+            l.frequency,
+            l.label,
+            l.nonlinear,
+            l.linearised
+        );
+    }
+}
+
+/// The full limit-case criterion: (a) every counted line below 5 kHz within
+/// 1 % at the smaller amplitude, and (b) the difference on the strongest
+/// lines a second-order departure, its relative size growing with the
+/// amplitude (ratio between the amplitudes within a factor 2 of theirs).
+#[test]
+#[ignore = "fails: the ball passes' own lines (17 f_bp by 6 f_m) differ by a factor 4 even without transmission error, and the driven lines' difference (-0.03 to +0.08 %) does not grow with the amplitude (README, Time response, the small-signal model)"]
+fn with_a_small_transmission_error_the_nonlinear_model_departs_from_its_linearisation_at_second_order(
+) {
+    let (_, small, _) = small_signal(SMALL_TE[0]);
+    let (_, large, _) = small_signal(SMALL_TE[1]);
+    for l in &small {
+        assert!(
+            l.difference().abs() <= 0.01,
+            "{} at {:.3} Hz ({}): {:+.2} %",
+            l.signal,
+            l.frequency,
+            l.label,
+            100.0 * l.difference()
+        );
+    }
+    let amplitude_ratio = SMALL_TE[1] / SMALL_TE[0];
+    for l in small.iter().filter(|l| l.relative >= 0.5) {
+        let m = large
+            .iter()
+            .find(|m| m.signal == l.signal && m.label == l.label)
+            .unwrap();
+        let ratio = m.difference() / l.difference();
+        println!(
+            "{} {}: {:+.4} % → {:+.4} %, ratio {ratio:.2}",
+            l.signal,
+            l.label,
+            100.0 * l.difference(),
+            100.0 * m.difference()
+        );
+        assert!(
+            ratio > amplitude_ratio / 2.0 && ratio < amplitude_ratio * 2.0,
+            "{} {}: ratio {ratio} against {amplitude_ratio}",
+            l.signal,
+            l.label
+        );
+    }
 }
