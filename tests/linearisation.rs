@@ -555,7 +555,7 @@ fn with_a_small_transmission_error_the_driven_lines_agree_with_the_linearisation
 /// lines a second-order departure, its relative size growing with the
 /// amplitude (ratio between the amplitudes within a factor 2 of theirs).
 #[test]
-#[ignore = "fails: the ball passes' own lines (17 f_bp by 6 f_m) differ by a factor 4 even without transmission error, and the driven lines' difference (-0.03 to +0.08 %) does not grow with the amplitude (README, Time response, the small-signal model)"]
+#[ignore = "fails: the ball passes' own lines (17 f_bp by 6 f_m) differ by a factor 4 even without transmission error, and the driven lines' difference (-0.03 to +0.09 %) does not grow with the amplitude (README, Time response, the small-signal model)"]
 fn with_a_small_transmission_error_the_nonlinear_model_departs_from_its_linearisation_at_second_order(
 ) {
     let (_, small, _) = small_signal(SMALL_TE[0]);
