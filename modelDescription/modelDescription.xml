@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{8f046f19-f46e-4cad-7a2c-5d308730707e}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{5eb0ac06-cc43-b909-a2ad-668fd93b6f2e}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanetaryGearbox" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -66,6 +66,7 @@
       <Enumeration>
         <Item name="hertz" value="1"/>
         <Item name="constant" value="2"/>
+        <Item name="linearised" value="3"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="PlanetSpacing">
@@ -185,7 +186,7 @@
     <ScalarVariable name="mesh.ring_planet_backlash" valueReference="30" description="Normal backlash of each ring–planet mesh along its line of action (default as the sun–planet mesh&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.25e-4" min="0e0" max="1e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.model" valueReference="31" description="Bearing stiffness model: hertz (ball contacts evaluated ball by ball) or constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.model" valueReference="31" description="Bearing stiffness model: hertz (ball contacts evaluated ball by ball), constant, or linearised (the ball law&apos;s tangent about the operating point&apos;s static equilibrium, ball passes kept: the small-signal model the modal analysis describes, to measure how nonlinear an operating point is)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="BearingModel" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="sun.bearing_stiffness" valueReference="32" description="Radial support stiffness of the sun used when bearing.model = constant" causality="parameter" variability="fixed" initial="exact">
