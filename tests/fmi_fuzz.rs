@@ -134,7 +134,7 @@ enum VrArg {
     Tunable(u8),
     /// Any Real variable (parameters, inputs, outputs, calculated).
     AnyReal(usize),
-    /// Any Integer or Enumeration variable.
+    /// Any Integer variable (counts, indices, choice codes).
     AnyInt(usize),
     Output(usize),
     /// Past the table: len + k, or huge.
@@ -692,14 +692,23 @@ struct BlobMeta {
 }
 
 /// A serialised state in stepFailed, made once per process: zero damping,
-/// the torque oscillating at the 6th natural frequency with ±3000 N.m
-/// diverges within a few milliseconds (see `tests/fmi_faults.rs`).
+/// tight meshes and linear bearings (contact loss and Hertzian stiffening
+/// would bound the resonance), the torque oscillating at the 6th natural
+/// frequency with ±3000 N.m diverges within a few milliseconds (see
+/// `undamped_resonance_ends_in_discard_or_stays_finite` in `tests/fmi_faults.rs`).
 fn failed_blob() -> &'static BlobMeta {
     static BLOB: std::sync::OnceLock<BlobMeta> = std::sync::OnceLock::new();
     BLOB.get_or_init(|| {
         let f = Fmu::new("discard-seed");
-        assert_eq!(f.set_real(vr("mesh.damping_ratio"), 0.0), OK);
-        assert_eq!(f.set_real(vr("bearing.damping_ratio"), 0.0), OK);
+        for name in [
+            "mesh.damping_ratio",
+            "bearing.damping_ratio",
+            "mesh.sun_planet_backlash",
+            "mesh.ring_planet_backlash",
+        ] {
+            assert_eq!(f.set_real(vr(name), 0.0), OK);
+        }
+        assert_eq!(f.set_int(vr("bearing.model"), 2), OK);
         f.init();
         let freq = f.get_real(vr("modal.frequency[6]")).1;
         let speed = f.get_real(vr("input_speed")).1;
@@ -1153,10 +1162,7 @@ impl Worker {
     }
 
     fn int_value(&self, v: &Variable, a: IntArg) -> i32 {
-        let (lo, hi) = match v.var_type {
-            VarType::Enumeration(_, items) => (1, items.len() as i32),
-            _ => (v.min.unwrap_or(0.0) as i32, v.max.unwrap_or(0.0) as i32),
-        };
+        let (lo, hi) = (v.min.unwrap_or(0.0) as i32, v.max.unwrap_or(0.0) as i32);
         let start = match v.start {
             Some(Value::Integer(n)) => n as i32,
             Some(Value::Choice(k)) => k as i32 + 1,
@@ -1177,13 +1183,8 @@ impl Worker {
     }
 
     fn int_ok(&self, v: &Variable, n: i32) -> bool {
-        match v.var_type {
-            VarType::Enumeration(_, items) => n >= 1 && n as usize <= items.len(),
-            _ => {
-                let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
-                (lo..=hi).contains(&f64::from(n)) && n >= 0
-            }
-        }
+        let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+        (lo..=hi).contains(&f64::from(n)) && n >= 0
     }
 
     fn arrays(a: Arr, n: usize) -> (bool, bool, usize) {
@@ -1495,9 +1496,11 @@ impl Worker {
                         if v.name == "planet.count" && *n != 3 {
                             return Err(self.fail(format!("planet.count = {n}")));
                         }
-                        if let VarType::Enumeration(_, items) = v.var_type {
-                            if *n < 1 || *n as usize > items.len() {
-                                return Err(self.fail(format!("{} = {n} is not an item", v.name)));
+                        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+                            if !(lo..=hi).contains(&f64::from(*n)) {
+                                return Err(
+                                    self.fail(format!("{} = {n} is out of its range", v.name))
+                                );
                             }
                         }
                     }

@@ -58,3 +58,57 @@ fn every_variable_is_described_and_starts_in_range() {
     );
     assert_ne!(guid(3), guid(4));
 }
+
+/// libcosim ignores Enumeration variables, so the choice parameters are
+/// Integer codes 1, 2, ... with the codes named in their description.
+#[test]
+fn choice_parameters_are_integer_codes_every_master_can_set() {
+    use planetary_gearbox::params::{Kind, PARAMETERS};
+    let xml = model_description_xml(3);
+    assert!(!xml.contains("<Enumeration"), "no Enumeration variables");
+    let crack = variables(3)
+        .into_iter()
+        .find(|v| v.name == "crack.gear")
+        .unwrap();
+    assert!(
+        crack
+            .description
+            .ends_with("(codes: 1 none, 2 sun, 3 planet, 4 ring)"),
+        "{}",
+        crack.description
+    );
+    let mut choices = 0;
+    for spec in PARAMETERS {
+        let Kind::Choice(options) = spec.kind else {
+            continue;
+        };
+        choices += 1;
+        let v = variables(3)
+            .into_iter()
+            .find(|v| v.name == spec.name)
+            .unwrap();
+        assert_eq!(
+            v.var_type,
+            planetary_gearbox::fmi::VarType::Integer,
+            "{}",
+            v.name
+        );
+        assert_eq!(
+            (v.min, v.max),
+            (Some(1.0), Some(options.len() as f64)),
+            "{}",
+            v.name
+        );
+        for (k, option) in options.iter().enumerate() {
+            assert!(
+                v.description.contains(&format!("{} {option}", k + 1)),
+                "{}",
+                v.description
+            );
+        }
+    }
+    assert_eq!(
+        choices, 4,
+        "crack.gear, mesh.model, bearing.model, planet.spacing"
+    );
+}

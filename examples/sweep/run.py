@@ -170,7 +170,7 @@ def simulate_case(case: dict, fmu_path: str = str(DEFAULT_FMU), tolerance: float
             if var.type == "Real":
                 call = f"fmi2SetReal({name})"
                 fmu.setReal([vr[name]], [float(value)])
-            elif var.type in ("Integer", "Enumeration"):
+            elif var.type == "Integer":
                 call = f"fmi2SetInteger({name})"
                 fmu.setInteger([vr[name]], [int(value)])
             elif var.type == "Boolean":

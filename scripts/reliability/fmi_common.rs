@@ -319,7 +319,7 @@ pub fn vr(name: &str) -> u32 {
         .value_reference
 }
 
-/// Value references of the Real variables, and of the Integer/Enumeration ones.
+/// Value references of the Real variables, and of the Integer ones.
 pub fn vrs_by_type() -> (Vec<u32>, Vec<u32>) {
     let vars = variables(3);
     let real = vars

@@ -5,7 +5,7 @@
 use std::f64::consts::PI;
 
 use super::model_description::guid;
-use super::variables::{variables, Role, Source, VarType, Variable, INDICATORS};
+use super::variables::{choice_codes, variables, Role, Source, VarType, Variable, INDICATORS};
 use crate::analysis::{crest_factor, kurtosis, peak, rms};
 use crate::dynamics::codec::{DecodeError, Decoder, Encoder};
 use crate::dynamics::{output_specs, Simulation, SimulationError};
@@ -382,22 +382,17 @@ impl Instance {
         Status::Ok
     }
 
-    fn variable(&self, function: &str, vr: u32, want: &[VarType]) -> Result<&Variable, Status> {
+    fn variable(&self, function: &str, vr: u32, want: VarType) -> Result<&Variable, Status> {
         let v = self.vars.get(vr as usize).ok_or_else(|| {
             self.error(format!(
                 "{function}: unknown value reference {vr} (this FMU has 0 to {})",
                 self.vars.len() - 1
             ))
         })?;
-        let same = want
-            .iter()
-            .any(|t| std::mem::discriminant(t) == std::mem::discriminant(&v.var_type));
-        if !same {
+        if v.var_type != want {
             return Err(self.error(format!(
-                "{function}: value reference {vr} (`{}`) is of type {}, not {}",
-                v.name,
-                type_name(v.var_type),
-                type_name(want[0])
+                "{function}: value reference {vr} (`{}`) is of type {:?}, not {want:?}",
+                v.name, v.var_type
             )));
         }
         Ok(v)
@@ -411,7 +406,7 @@ impl Instance {
             }
         }
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let v = match self.variable("fmi2GetReal", *vr, &[VarType::Real]) {
+            let v = match self.variable("fmi2GetReal", *vr, VarType::Real) {
                 Ok(v) => v.clone(),
                 Err(st) => return st,
             };
@@ -440,14 +435,10 @@ impl Instance {
         }
     }
 
-    /// Values of Integer and Enumeration variables.
+    /// Values of Integer variables (counts, indices and choice codes).
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let v = match self.variable(
-                "fmi2GetInteger",
-                *vr,
-                &[VarType::Integer, VarType::Enumeration("", &[])],
-            ) {
+            let v = match self.variable("fmi2GetInteger", *vr, VarType::Integer) {
                 Ok(v) => v,
                 Err(st) => return st,
             };
@@ -468,7 +459,7 @@ impl Instance {
     /// Sets Real variables (parameters and inputs), checking states and ranges.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         for (vr, &x) in vrs.iter().zip(values) {
-            let v = match self.variable("fmi2SetReal", *vr, &[VarType::Real]) {
+            let v = match self.variable("fmi2SetReal", *vr, VarType::Real) {
                 Ok(v) => v.clone(),
                 Err(st) => return st,
             };
@@ -550,14 +541,10 @@ impl Instance {
         Ok(())
     }
 
-    /// Sets Integer and Enumeration parameters.
+    /// Sets Integer parameters (counts, indices and choice codes).
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
         for (vr, &n) in vrs.iter().zip(values) {
-            let v = match self.variable(
-                "fmi2SetInteger",
-                *vr,
-                &[VarType::Integer, VarType::Enumeration("", &[])],
-            ) {
+            let v = match self.variable("fmi2SetInteger", *vr, VarType::Integer) {
                 Ok(v) => v.clone(),
                 Err(st) => return st,
             };
@@ -571,10 +558,10 @@ impl Instance {
                 Kind::Choice(options) => {
                     if n < 1 || n as usize > options.len() {
                         return self.error(format!(
-                            "fmi2SetInteger: `{}` = {n} is not an item: allowed 1 to {} ({})",
+                            "fmi2SetInteger: `{}` = {n} is not a code: allowed 1 to {} ({})",
                             v.name,
                             options.len(),
-                            options.join(", ")
+                            choice_codes(options)
                         ));
                     }
                     Value::Choice(n as usize - 1)
@@ -897,15 +884,6 @@ impl Instance {
     /// The variable table (for the C layer's size checks).
     pub fn variable_count(&self) -> usize {
         self.vars.len()
-    }
-}
-
-/// The FMI name of a variable type.
-fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Enumeration(..) => "Enumeration",
     }
 }
 

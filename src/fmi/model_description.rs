@@ -128,7 +128,6 @@ pub fn model_description_xml(planets: usize) -> String {
             ])
             .write_empty()?;
         write_units(w, &vars)?;
-        write_types(w, &vars)?;
         w.create_element("LogCategories").write_inner_content(|w| {
             for (name, description) in LOG_CATEGORIES {
                 w.create_element("Category")
@@ -206,40 +205,6 @@ fn write_units(w: &mut W, vars: &[Variable]) -> std::io::Result<()> {
     Ok(())
 }
 
-fn write_types(w: &mut W, vars: &[Variable]) -> std::io::Result<()> {
-    let mut types: Vec<(&str, &[&str])> = vars
-        .iter()
-        .filter_map(|v| match v.var_type {
-            VarType::Enumeration(name, options) => Some((name, options)),
-            _ => None,
-        })
-        .collect();
-    types.dedup_by_key(|t| t.0);
-    w.create_element("TypeDefinitions")
-        .write_inner_content(|w| {
-            for (name, options) in types {
-                w.create_element("SimpleType")
-                    .with_attribute(("name", name))
-                    .write_inner_content(|w| {
-                        w.create_element("Enumeration").write_inner_content(|w| {
-                            for (k, option) in options.iter().enumerate() {
-                                w.create_element("Item")
-                                    .with_attributes([
-                                        ("name", *option),
-                                        ("value", (k + 1).to_string().as_str()),
-                                    ])
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
-    Ok(())
-}
-
 fn write_variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
     let (causality, variability, initial) = match v.role {
         Role::FixedParameter => ("parameter", "fixed", Some("exact")),
@@ -272,10 +237,6 @@ fn write_variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
                     "Real"
                 }
                 VarType::Integer => "Integer",
-                VarType::Enumeration(name, _) => {
-                    inner.push(("declaredType", name.to_string()));
-                    "Enumeration"
-                }
             };
             if let Some(start) = v.start {
                 inner.push(("start", start_text(start)));

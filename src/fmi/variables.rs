@@ -6,13 +6,15 @@ use crate::dynamics::output_specs;
 use crate::params::{Kind, Params, Value, PARAMETERS};
 
 /// FMI base type of a variable.
+///
+/// Choice parameters are Integer codes 1, 2, ... for option indices 0, 1,
+/// ..., listed in their description, not FMI Enumerations: libcosim ignores
+/// Enumeration variables ("will be ignored"), so a cracked gearbox could not
+/// be configured there, while every master sets Integers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
     Real,
     Integer,
-    /// An enumeration whose items are the options of a choice parameter
-    /// (FMI item values 1, 2, ... for option indices 0, 1, ...).
-    Enumeration(&'static str, &'static [&'static str]),
 }
 
 /// Causality and variability, the combinations this FMU uses.
@@ -132,13 +134,24 @@ pub fn variables(planets: usize) -> Vec<Variable> {
         if NOT_EXPOSED.contains(&spec.name) || planet_row_beyond(spec.name, planets) {
             continue;
         }
-        let (var_type, min, max) = match spec.kind {
-            Kind::Real => (VarType::Real, Some(spec.min), Some(spec.max)),
-            Kind::Integer => (VarType::Integer, Some(spec.min), Some(spec.max)),
+        let (var_type, min, max, description) = match spec.kind {
+            Kind::Real => (
+                VarType::Real,
+                Some(spec.min),
+                Some(spec.max),
+                spec.description.to_string(),
+            ),
+            Kind::Integer => (
+                VarType::Integer,
+                Some(spec.min),
+                Some(spec.max),
+                spec.description.to_string(),
+            ),
             Kind::Choice(options) => (
-                VarType::Enumeration(type_name(spec.name), options),
-                None,
-                None,
+                VarType::Integer,
+                Some(1.0),
+                Some(options.len() as f64),
+                format!("{} (codes: {})", spec.description, choice_codes(options)),
             ),
         };
         let (start, min, max) = if spec.name == "planet.count" {
@@ -159,7 +172,7 @@ pub fn variables(planets: usize) -> Vec<Variable> {
             },
             unit: spec.unit,
             display_unit: display_unit(spec.unit),
-            description: spec.description.to_string(),
+            description,
             start: Some(start),
             min,
             max,
@@ -270,15 +283,14 @@ fn display_unit(unit: &str) -> Option<&'static str> {
     }
 }
 
-/// FMI type name of a choice parameter's enumeration.
-fn type_name(param: &str) -> &'static str {
-    match param {
-        "crack.gear" => "CrackedGear",
-        "mesh.model" => "MeshModel",
-        "bearing.model" => "BearingModel",
-        "planet.spacing" => "PlanetSpacing",
-        _ => "Choice",
-    }
+/// "1 none, 2 sun, ...": the Integer code of each option of a choice.
+pub(super) fn choice_codes(options: &[&str]) -> String {
+    options
+        .iter()
+        .enumerate()
+        .map(|(k, o)| format!("{} {o}", k + 1))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 #[cfg(test)]

@@ -158,7 +158,7 @@ class Gearbox:
         self.fmu.setReal(self.vrs(names), [values[n] for n in names])
 
     def set(self, values):
-        """Sets Real and Integer/Enumeration variables from a {name: value} dict."""
+        """Sets Real and Integer variables from a {name: value} dict."""
         for name, value in values.items():
             if self.model.var[name].type == "Real":
                 self.fmu.setReal([self.model.vr[name]], [float(value)])
@@ -585,10 +585,10 @@ ERROR_CASES = {
         True,
         ["sun.vy", "Real"],
     ),
-    "enumeration item out of range": (
+    "choice code out of range": (
         lambda g: g.fmu.setInteger([g.model.vr["crack.gear"]], [5]),
         False,
-        ["crack.gear", "5", "not an item"],
+        ["`crack.gear` = 5 is not a code: allowed 1 to 4 (1 none, 2 sun, 3 planet, 4 ring)"],
     ),
     "setting an output": (
         lambda g: g.fmu.setReal([g.model.vr["output_torque"]], [1.0]),
@@ -793,7 +793,7 @@ def test_speed_run_up(model):
 
 @pytest.mark.parametrize("item", [1, 2, 3, 4], ids=["none", "sun", "planet", "ring"])
 def test_every_crack_gear_simulates(model, item):
-    """Each item of the `crack.gear` enumeration runs 0.1 s at the default
+    """Each code of the `crack.gear` choice runs 0.1 s at the default
     operating point (30 N.m, 1000 rpm) without a discarded step, with finite
     outputs and a sensor signal of the healthy gearbox's order of magnitude."""
     g = Gearbox(model).init(values={"crack.gear": item})
