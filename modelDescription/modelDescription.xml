@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{5eb0ac06-cc43-b909-a2ad-668fd93b6f2e}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{fe683783-0e45-1cb4-51b6-d61aa8a566c1}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanetaryGearbox" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -55,35 +55,6 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="MeshModel">
-      <Enumeration>
-        <Item name="potential_energy" value="1"/>
-        <Item name="constant" value="2"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="BearingModel">
-      <Enumeration>
-        <Item name="hertz" value="1"/>
-        <Item name="constant" value="2"/>
-        <Item name="linearised" value="3"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="PlanetSpacing">
-      <Enumeration>
-        <Item name="equal" value="1"/>
-        <Item name="given" value="2"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="CrackedGear">
-      <Enumeration>
-        <Item name="none" value="1"/>
-        <Item name="sun" value="2"/>
-        <Item name="planet" value="3"/>
-        <Item name="ring" value="4"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="warnings: model-validity limits, ignored settings"/>
     <Category name="logStatusDiscard" description="a step the solver could not complete"/>
@@ -171,8 +142,8 @@
     <ScalarVariable name="carrier.inertia" valueReference="25" description="Polar inertia of the carrier without planets; 0 derives it from the disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0e0" min="0e0" max="1e4"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.model" valueReference="26" description="Mesh stiffness model: potential_energy (time-varying tables) or constant" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="MeshModel" start="1"/>
+    <ScalarVariable name="mesh.model" valueReference="26" description="Mesh stiffness model: potential_energy (time-varying tables) or constant (codes: 1 potential_energy, 2 constant)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.sun_planet_stiffness" valueReference="27" description="Sun–planet mesh stiffness used when mesh.model = constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="4e8" min="1e5" max="1e12"/>
@@ -186,8 +157,8 @@
     <ScalarVariable name="mesh.ring_planet_backlash" valueReference="30" description="Normal backlash of each ring–planet mesh along its line of action (default as the sun–planet mesh&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.25e-4" min="0e0" max="1e-3"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.model" valueReference="31" description="Bearing stiffness model: hertz (ball contacts evaluated ball by ball), constant, or linearised (the ball law&apos;s tangent about the operating point&apos;s static equilibrium, ball passes kept: the small-signal model the modal analysis describes, to measure how nonlinear an operating point is)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="BearingModel" start="1"/>
+    <ScalarVariable name="bearing.model" valueReference="31" description="Bearing stiffness model: hertz (ball contacts evaluated ball by ball), constant, or linearised (the ball law&apos;s tangent about the operating point&apos;s static equilibrium, ball passes kept: the small-signal model the modal analysis describes, to measure how nonlinear an operating point is) (codes: 1 hertz, 2 constant, 3 linearised)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="sun.bearing_stiffness" valueReference="32" description="Radial support stiffness of the sun used when bearing.model = constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="1e8" min="0e0" max="1e12"/>
@@ -228,8 +199,8 @@
     <ScalarVariable name="simulation.tolerance" valueReference="44" description="Relative tolerance of the time integrator (embedded Runge–Kutta error control)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="1e-12" max="1e-2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.spacing" valueReference="45" description="Planet positions: equal (2π(n−1)/N) or given (planet[n].angle)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="PlanetSpacing" start="1"/>
+    <ScalarVariable name="planet.spacing" valueReference="45" description="Planet positions: equal (2π(n−1)/N) or given (planet[n].angle) (codes: 1 equal, 2 given)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="planet[1].angle" valueReference="46" description="Position angle of planet 1 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="6.283185307179586e0"/>
@@ -240,8 +211,8 @@
     <ScalarVariable name="planet[3].angle" valueReference="48" description="Position angle of planet 3 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="6.283185307179586e0"/>
     </ScalarVariable>
-    <ScalarVariable name="crack.gear" valueReference="49" description="Gear with a tooth-root crack: none, sun, planet or ring" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="CrackedGear" start="1"/>
+    <ScalarVariable name="crack.gear" valueReference="49" description="Gear with a tooth-root crack: none, sun, planet or ring (codes: 1 none, 2 sun, 3 planet, 4 ring)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="4"/>
     </ScalarVariable>
     <ScalarVariable name="crack.tooth" valueReference="50" description="Index of the cracked tooth on that gear (0 = the tooth in contact with planet 1 at t = 0)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="999"/>
