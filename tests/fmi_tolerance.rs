@@ -29,7 +29,12 @@ fn run(master: Option<f64>, parameter: Option<f64>) -> (Vec<Vec<f64>>, Vec<(i32,
     assert_eq!(f.setup(master, 0.0, None), OK, "{}", f.env.dump());
     assert_eq!(f.enter_init(), OK, "{}", f.env.dump());
     if let Some(tol) = parameter {
-        assert_eq!(f.set_real(vr("simulation.tolerance"), tol), OK, "{}", f.env.dump());
+        assert_eq!(
+            f.set_real(vr("simulation.tolerance"), tol),
+            OK,
+            "{}",
+            f.env.dump()
+        );
     }
     assert_eq!(f.exit_init(), OK, "{}", f.env.dump());
     let outs = output_vrs();
@@ -57,7 +62,10 @@ fn omsimulators_default_tolerance_does_not_change_the_answer() {
     assert!(tolerance_messages(&log).is_empty(), "{log:?}");
     // As OMSimulator calls it: toleranceDefined = true, 1e-4.
     let (oms, log) = run(Some(1e-4), None);
-    assert_eq!(oms, reference, "a looser master tolerance changed the outputs");
+    assert_eq!(
+        oms, reference,
+        "a looser master tolerance changed the outputs"
+    );
     let notes = tolerance_messages(&log);
     assert_eq!(notes.len(), 1, "{log:?}");
     let (status, text) = &notes[0];
