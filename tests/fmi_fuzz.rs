@@ -134,7 +134,7 @@ enum VrArg {
     Tunable(u8),
     /// Any Real variable (parameters, inputs, outputs, calculated).
     AnyReal(usize),
-    /// Any Integer or Enumeration variable.
+    /// Any Integer variable (counts, indices, choice codes).
     AnyInt(usize),
     Output(usize),
     /// Past the table: len + k, or huge.
@@ -1143,10 +1143,7 @@ impl Worker {
     }
 
     fn int_value(&self, v: &Variable, a: IntArg) -> i32 {
-        let (lo, hi) = match v.var_type {
-            VarType::Enumeration(_, items) => (1, items.len() as i32),
-            _ => (v.min.unwrap_or(0.0) as i32, v.max.unwrap_or(0.0) as i32),
-        };
+        let (lo, hi) = (v.min.unwrap_or(0.0) as i32, v.max.unwrap_or(0.0) as i32);
         let start = match v.start {
             Some(Value::Integer(n)) => n as i32,
             Some(Value::Choice(k)) => k as i32 + 1,
@@ -1167,13 +1164,8 @@ impl Worker {
     }
 
     fn int_ok(&self, v: &Variable, n: i32) -> bool {
-        match v.var_type {
-            VarType::Enumeration(_, items) => n >= 1 && n as usize <= items.len(),
-            _ => {
-                let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
-                (lo..=hi).contains(&f64::from(n)) && n >= 0
-            }
-        }
+        let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+        (lo..=hi).contains(&f64::from(n)) && n >= 0
     }
 
     fn arrays(a: Arr, n: usize) -> (bool, bool, usize) {
@@ -1485,9 +1477,11 @@ impl Worker {
                         if v.name == "planet.count" && *n != 3 {
                             return Err(self.fail(format!("planet.count = {n}")));
                         }
-                        if let VarType::Enumeration(_, items) = v.var_type {
-                            if *n < 1 || *n as usize > items.len() {
-                                return Err(self.fail(format!("{} = {n} is not an item", v.name)));
+                        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+                            if !(lo..=hi).contains(&f64::from(*n)) {
+                                return Err(
+                                    self.fail(format!("{} = {n} is out of its range", v.name))
+                                );
                             }
                         }
                     }

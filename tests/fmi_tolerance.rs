@@ -19,10 +19,13 @@ use planetary_gearbox::fmi::c_api as api;
 const H: f64 = 1e-4;
 const STEPS: usize = 100;
 
+/// Every output after every step, and the log entries (status, category, message).
+type Run = (Vec<Vec<f64>>, Vec<(i32, String, String)>);
+
 /// Outputs after every step and the log of a run with the master's
 /// tolerance `master` and the parameter `simulation.tolerance = parameter`
 /// (its default when `None`), logging every category.
-fn run(master: Option<f64>, parameter: Option<f64>) -> (Vec<Vec<f64>>, Vec<(i32, String, String)>) {
+fn run(master: Option<f64>, parameter: Option<f64>) -> Run {
     let f = Fmu::new("tolerance");
     let on = unsafe { api::fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()) };
     assert_eq!(on, OK, "{}", f.env.dump());
