@@ -359,17 +359,7 @@ fn at_the_paper_point_the_spectral_lines_below_5_khz_agree_within_one_percent() 
         &paper_point(BearingModel::Linearised),
     );
     print_table(&lines);
-    for l in &lines {
-        assert!(
-            l.difference().abs() <= 0.01,
-            "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
-            l.signal,
-            l.frequency,
-            l.label,
-            l.nonlinear,
-            l.linearised
-        );
-    }
+    assert_within_one_percent(&lines);
 }
 
 /// With the bearings linearised nothing nonlinear is left at the paper's
@@ -537,17 +527,7 @@ fn with_a_small_transmission_error_the_driven_lines_agree_with_the_linearisation
         driven.len(),
         100.0 * largest(&driven)
     );
-    for l in &driven {
-        assert!(
-            l.difference().abs() <= 0.01,
-            "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
-            l.signal,
-            l.frequency,
-            l.label,
-            l.nonlinear,
-            l.linearised
-        );
-    }
+    assert_within_one_percent(&driven);
 }
 
 /// The full limit-case criterion: (a) every counted line below 5 kHz within
@@ -589,6 +569,21 @@ fn with_a_small_transmission_error_the_nonlinear_model_departs_from_its_linearis
             "{} {}: ratio {ratio} against {amplitude_ratio}",
             l.signal,
             l.label
+        );
+    }
+}
+
+/// Every line's nonlinear and linearised amplitudes within 1 % of each other.
+fn assert_within_one_percent<L: std::borrow::Borrow<Line>>(lines: &[L]) {
+    for l in lines.iter().map(|l| l.borrow()) {
+        assert!(
+            l.difference().abs() <= 0.01,
+            "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
+            l.signal,
+            l.frequency,
+            l.label,
+            l.nonlinear,
+            l.linearised
         );
     }
 }
