@@ -24,8 +24,9 @@ use std::ffi::{c_int, c_void};
 use std::time::{Duration, Instant};
 
 use common::*;
+use planetary_gearbox::dynamics::output_specs;
 use planetary_gearbox::fmi::c_api as api;
-use planetary_gearbox::fmi::{guid, variables};
+use planetary_gearbox::fmi::{guid, variables, INDICATORS};
 use planetary_gearbox::params::{Value, PARAMETERS};
 
 /// How a driven run ended.
@@ -914,12 +915,11 @@ fn refitted_checksum_with_non_finite_solver_or_output_values_is_refused() {
         .find(|&m| u(b.len() - 8 * m - 8) == m)
         .expect("indicator sample count");
     let outputs_end = b.len() - 8 * samples - 8 - 40 - 16;
-    let outputs = outputs_end - 8 * output_vrs().len();
-    assert_eq!(
-        u(outputs - 8),
-        output_vrs().len(),
-        "layout changed: outputs"
-    );
+    // The state stores every output of the table and the indicators, also
+    // the port quantities this FMU takes in as inputs.
+    let stored = output_specs(3).len() + INDICATORS.len();
+    let outputs = outputs_end - 8 * stored;
+    assert_eq!(u(outputs - 8), stored, "layout changed: outputs");
     let mut accepted = Vec::new();
     for (at, what) in [
         (sim + 16, "simulation tolerance"),

@@ -1,7 +1,7 @@
 //! `documentation/index.html`: the variables, units and start values, from
 //! the same table as the model description.
 
-use planetary_gearbox::fmi::{variables, Role};
+use planetary_gearbox::fmi::{variables, Ports, Role, Variant};
 use planetary_gearbox::params::Value;
 
 fn escape(s: &str) -> String {
@@ -10,13 +10,26 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-pub fn index_html(planets: usize) -> String {
+pub fn index_html(variant: Variant) -> String {
+    let planets = variant.planets;
+    let ports = match variant.ports {
+        Ports::Prescribed => "<p>Inputs: <code>input_torque</code> [N·m] on the sun and <code>input_speed</code> [rad/s] of the sun \
+(the speed is prescribed: motor and load hold it); outputs <code>output_torque</code> and <code>output_speed</code>.",
+        Ports::Torque => "<p>Torque ports: inputs <code>input_torque</code> [N·m] on the sun (driving) and <code>load_torque</code> [N·m], \
+what the load applies to the carrier against positive rotation; outputs <code>input_speed</code> and <code>output_speed</code> [rad/s]. \
+The rigid rotation is integrated with the set's inertia plus <code>input_shaft.inertia</code> and <code>output_shaft.inertia</code>, \
+from <code>operating.input_speed</code>; <code>ratio</code> and <code>inertia.input_equivalent</code> are calculated parameters.",
+        Ports::Speed => "<p>Speed ports: inputs <code>input_speed</code> and <code>output_speed</code> [rad/s], the speeds of the far ends \
+of the input and output shafts (torsional springs and dampers <code>input_shaft.*</code>, <code>output_shaft.*</code> to sun and carrier); \
+outputs <code>input_torque</code> (what the input shaft delivers into the gearbox) and <code>output_torque</code> (what the gearbox \
+delivers to the output shaft) [N·m]; <code>ratio</code> and <code>inertia.input_equivalent</code> are calculated parameters.",
+    };
     let mut rows = String::new();
-    for v in variables(planets) {
+    for v in variables(variant) {
         let start = match v.start {
             Some(Value::Real(x)) => format!("{x}"),
             Some(Value::Integer(i)) => i.to_string(),
-            Some(Value::Choice(k)) => format!("item {}", k + 1),
+            Some(Value::Choice(k)) => format!("code {}", k + 1),
             None => String::new(),
         };
         let range = match (v.min, v.max) {
@@ -50,8 +63,8 @@ pub fn index_html(planets: usize) -> String {
 a translational–torsional lumped model in the carrier frame with time-varying potential-energy
 mesh stiffness, an optional tooth-root crack, Hertzian ball bearings with ball centrifugal
 force, transmission error, and a housing sensor with the planet-pass transmission path.</p>
-<p>Inputs: <code>input_torque</code> [N·m] on the sun and <code>input_speed</code> [rad/s] of the sun;
-between communication points both ramp linearly from their previous to their new values.
+{ports}
+Between communication points both inputs ramp linearly from their previous to their new values.
 The internal solver (Dormand–Prince 5(4), stepping onto every tooth-pair transition) uses the
 tolerance given to <code>fmi2SetupExperiment</code>, else <code>simulation.tolerance</code>.
 Outputs are never NaN; a diverging step returns <code>fmi2Discard</code> with a message.</p>

@@ -1,6 +1,6 @@
 //! Packages the gearbox library into an FMI 2.0 co-simulation FMU:
-//! `cargo run --release -p fmu_build [-- --planets N] [--out FILE] [--host-linker]
-//! [--platforms linux64,win64,darwin64]`.
+//! `cargo run --release -p fmu_build [-- --planets N] [--ports torque|speed] [--out FILE]
+//! [--host-linker] [--platforms linux64,win64,darwin64]`.
 //!
 //! Builds the shared library for each platform (release; see [`library`]:
 //! linux64 linked by zig for a glibc 2.17 floor and no libgcc_s, win64 by
@@ -11,8 +11,11 @@
 //! `binaries/win64/PlanetaryGearbox.dll`, `binaries/darwin64/PlanetaryGearbox.dylib`,
 //! `resources/build.txt` (planet count and GUID, checked at instantiation),
 //! `documentation/index.html` (+ its figure) and
-//! `model.png`. Every planet count gets the same binaries. Each planet count is its own FMU (default 3:
-//! `target/fmu/PlanetaryGearbox.fmu`, else `PlanetaryGearbox_N<n>.fmu`).
+//! `model.png`. Every planet count and ports get the same binaries. Each
+//! planet count and ports is its own FMU (default 3 planets and the original
+//! ports: `target/fmu/PlanetaryGearbox.fmu`, else `PlanetaryGearbox_N<n>.fmu`;
+//! `--ports torque` and `--ports speed` append `_TorquePorts` and
+//! `_SpeedPorts`).
 
 mod documentation;
 mod icon;
@@ -23,11 +26,12 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use planetary_gearbox::fmi::{
-    model_description_xml, resources_text, MODEL_IDENTIFIER, RESOURCES_FILE,
+    model_description_xml, resources_text, Ports, Variant, MODEL_IDENTIFIER, RESOURCES_FILE,
 };
 
 struct Options {
     planets: usize,
+    ports: Ports,
     out: Option<PathBuf>,
     host_linker: bool,
     /// `--platforms`: these and only these (an error if one cannot be built);
@@ -38,6 +42,7 @@ struct Options {
 fn parse_args() -> Result<Options, String> {
     let mut opts = Options {
         planets: 3,
+        ports: Ports::Prescribed,
         out: None,
         host_linker: false,
         platforms: None,
@@ -52,6 +57,13 @@ fn parse_args() -> Result<Options, String> {
                     .ok()
                     .filter(|n| (1..=12).contains(n))
                     .ok_or(format!("--planets = {v} is out of range: allowed 1 to 12"))?;
+            }
+            "--ports" => {
+                let v = args.next().ok_or("--ports needs a value")?;
+                opts.ports = Ports::from_name(&v).ok_or(format!(
+                    "--ports = {v} is not one of {}",
+                    Ports::NAMES.map(|(_, n)| n).join(", ")
+                ))?;
             }
             "--out" => opts.out = Some(args.next().ok_or("--out needs a file name")?.into()),
             "--host-linker" => opts.host_linker = true,
@@ -68,7 +80,7 @@ fn parse_args() -> Result<Options, String> {
             }
             "--help" | "-h" => {
                 return Err(
-                    "usage: fmu_build [--planets N (1 to 12, default 3)] [--out FILE.fmu] [--host-linker] [--platforms linux64,win64,darwin64]".into(),
+                    "usage: fmu_build [--planets N (1 to 12, default 3)] [--ports prescribed|torque|speed (default prescribed)] [--out FILE.fmu] [--host-linker] [--platforms linux64,win64,darwin64]".into(),
                 )
             }
             other => return Err(format!("unknown argument `{other}`")),
@@ -87,18 +99,23 @@ fn workspace_root() -> PathBuf {
 fn package(opts: &Options) -> Result<PathBuf, String> {
     let root = workspace_root();
     let binaries = library::build(&root, opts.host_linker, opts.platforms.as_deref())?;
-    let xml = model_description_xml(opts.planets);
-    if opts.planets == 3 {
+    let variant = Variant {
+        planets: opts.planets,
+        ports: opts.ports,
+    };
+    let xml = model_description_xml(variant);
+    if variant == Variant::from(3) {
         let dir = root.join("modelDescription");
         std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
         std::fs::write(dir.join("modelDescription.xml"), &xml).map_err(|e| e.to_string())?;
     }
     let out = opts.out.clone().unwrap_or_else(|| {
-        let name = if opts.planets == 3 {
-            format!("{MODEL_IDENTIFIER}.fmu")
+        let planets = if opts.planets == 3 {
+            String::new()
         } else {
-            format!("{MODEL_IDENTIFIER}_N{}.fmu", opts.planets)
+            format!("_N{}", opts.planets)
         };
+        let name = format!("{MODEL_IDENTIFIER}{planets}{}.fmu", opts.ports.suffix());
         root.join("target").join("fmu").join(name)
     });
     if let Some(dir) = out.parent() {
@@ -119,11 +136,11 @@ fn package(opts: &Options) -> Result<PathBuf, String> {
     }
     add(
         &format!("resources/{RESOURCES_FILE}"),
-        resources_text(opts.planets).as_bytes(),
+        resources_text(variant).as_bytes(),
     )?;
     add(
         "documentation/index.html",
-        documentation::index_html(opts.planets).as_bytes(),
+        documentation::index_html(variant).as_bytes(),
     )?;
     if let Ok(png) = std::fs::read(root.join("docs/img/paper_velocity.png")) {
         add("documentation/result.png", &png)?;

@@ -9,6 +9,6 @@ mod outputs;
 mod simulate;
 
 pub use integrator::{Dopri5, IntegrationError};
-pub use model::{DynamicModel, Inputs, Kinematics, ModelError, Probe, Stiffness};
+pub use model::{DynamicModel, EndTorques, Inputs, Kinematics, ModelError, Probe, Stiffness};
 pub use outputs::{evaluate_outputs, output_specs, OutputInputs, OutputSpec};
-pub use simulate::{record, Recording, RunSpec, Sample, Simulation, SimulationError};
+pub use simulate::{record, Drive, Recording, RunSpec, Sample, Simulation, SimulationError};

@@ -27,7 +27,7 @@ use super::bearings::{support_laws, SupportLaw, SupportState};
 use crate::gear::{Flank, GearSetStiffness};
 use crate::params::{MeshModel, Params};
 use crate::system::{
-    mesh_force, operating_points, planet_offset, Central, PlanetarySystem, SystemError,
+    mesh_force, operating_points, planet_offset, Body, Central, PlanetarySystem, SystemError,
 };
 
 /// The nominal rotation at one instant.
@@ -48,6 +48,16 @@ pub struct Inputs {
     /// Torque on the sun [N·m].
     pub input_torque: f64,
     pub stiffness: Stiffness,
+}
+
+/// The torques at the set's two shaft ends when its rotation is free.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndTorques {
+    /// Driving the sun (input shaft) [N·m].
+    pub sun: f64,
+    /// What the load applies to the carrier (output shaft), positive
+    /// against positive rotation [N·m].
+    pub load: f64,
 }
 
 /// Whether the mesh and bearing stiffnesses are the instantaneous ones or
@@ -236,6 +246,11 @@ impl DynamicModel {
         q
     }
 
+    /// The parameters the model was built from.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
     /// Number of coordinates.
     pub fn dofs(&self) -> usize {
         self.system.dofs()
@@ -260,6 +275,27 @@ impl DynamicModel {
     /// The relative sun rate θ' for an input (sun) speed ω_s [rad/s].
     pub fn relative_rate(&self, input_speed: f64) -> f64 {
         input_speed * self.teeth[2] / (self.teeth[0] + self.teeth[2])
+    }
+
+    /// The speed ratio i = ω_sun/ω_carrier = 1 + z_r/z_s (ring fixed), also
+    /// the ratio of output to input torque in the rigid set at steady speed.
+    pub fn ratio(&self) -> f64 {
+        1.0 + self.teeth[2] / self.teeth[0]
+    }
+
+    /// The sun's (input shaft's) speed [rad/s]: the nominal rotation at
+    /// relative rate `rate` plus the torsional vibration in `v`.
+    pub fn sun_speed(&self, rate: f64, v: &[f64]) -> f64 {
+        rate / self.relative_rate(1.0) + v[Central::Sun.offset() + 2] / self.system.radius[2]
+    }
+
+    /// The carrier's (output shaft's) speed [rad/s], as [`DynamicModel::sun_speed`].
+    pub fn carrier_speed(&self, rate: f64, v: &[f64]) -> f64 {
+        let (_, omega, _) = self.carrier(&Kinematics {
+            rate,
+            ..Kinematics::default()
+        });
+        omega + v[Central::Carrier.offset() + 2] / self.system.radius[0]
     }
 
     /// The mesh positions (cycles) where a pair enters or leaves contact on
@@ -288,8 +324,8 @@ impl DynamicModel {
         out
     }
 
-    /// Accelerations q'' for the state (q, q') into `acc`; records the
-    /// internal forces into `probe` when given.
+    /// Accelerations q'' for the state (q, q') into `acc` at the prescribed
+    /// kinematics; records the internal forces into `probe` when given.
     pub fn accelerations(
         &self,
         inputs: &Inputs,
@@ -298,17 +334,13 @@ impl DynamicModel {
         acc: &mut [f64],
         mut probe: Option<&mut Probe>,
     ) {
-        let (kin, mode, input_torque) = (&inputs.kinematics, inputs.stiffness, inputs.input_torque);
-        acc.iter_mut().for_each(|a| *a = 0.0);
-        let (theta_c, omega, omega_dot) = self.carrier(kin);
-        self.add_meshes(kin, q, v, acc, mode, probe.as_deref_mut());
-        self.add_planet_bearings(kin, q, v, acc, probe.as_deref_mut());
-        self.add_central_supports(kin, theta_c, omega, q, v, acc, probe.as_deref_mut());
-        self.add_frame_terms(kin, omega, omega_dot, q, v, acc);
-        acc[Central::Sun.offset() + 2] += input_torque / self.system.radius[2];
+        let kin = &inputs.kinematics;
+        self.internal_forces(kin, q, v, acc, inputs.stiffness, probe.as_deref_mut());
+        self.add_rotation_inertia(kin.acceleration, q, acc);
+        acc[Central::Sun.offset() + 2] += inputs.input_torque / self.system.radius[2];
         let reaction = self.rigid.as_ref().map_or(0.0, |phi| {
             let uc = Central::Carrier.offset() + 2;
-            let lambda = -phi.iter().zip(acc.iter()).map(|(a, b)| a * b).sum::<f64>() / phi[uc];
+            let lambda = -dot(phi, acc) / phi[uc];
             acc[uc] += lambda;
             lambda
         });
@@ -318,6 +350,74 @@ impl DynamicModel {
         if let Some(pr) = probe {
             pr.carrier_reaction = reaction * self.system.radius[0];
         }
+    }
+
+    /// Accelerations q'' into `acc` when the rotation is free: the torques
+    /// at the two shaft ends are given and
+    /// the rigid-body acceleration θ'' (returned; `kinematics.acceleration` is
+    /// not read) is the one that leaves no force along the rigid rotation φ:
+    /// the forces are affine in θ'' (the inertia of the nominal rotation and
+    /// the Euler force, [`DynamicModel::add_rotation_inertia`]), so
+    /// φᵀ(F₀ + θ'' ∂F/∂θ'') = 0 gives it exactly, and the vibration stays
+    /// M-orthogonal to φ as in the prescribed case. Springs and dampers
+    /// deflect nothing along φ, so θ'' follows from the shaft torques, the
+    /// inertias and the rotating frame's coupling to the planets' motion.
+    ///
+    /// Needs sun and carrier torsionally free (the rigid mode).
+    pub fn accelerations_free(
+        &self,
+        kinematics: &Kinematics,
+        torques: EndTorques,
+        q: &[f64],
+        v: &[f64],
+        acc: &mut [f64],
+        mut probe: Option<&mut Probe>,
+    ) -> f64 {
+        let phi = self
+            .rigid
+            .as_ref()
+            .expect("a free rotation needs the rigid mode (checked when the drive is built)");
+        let n = self.dofs();
+        self.internal_forces(
+            kinematics,
+            q,
+            v,
+            acc,
+            Stiffness::Instantaneous,
+            probe.as_deref_mut(),
+        );
+        acc[Central::Sun.offset() + 2] += torques.sun / self.system.radius[2];
+        acc[Central::Carrier.offset() + 2] -= torques.load / self.system.radius[0];
+        let mut per_alpha = [0.0; MAX_DOFS];
+        let per_alpha = &mut per_alpha[..n];
+        self.add_rotation_inertia(1.0, q, per_alpha);
+        let alpha = -dot(phi, acc) / dot(phi, per_alpha);
+        for ((a, g), w) in acc.iter_mut().zip(per_alpha.iter()).zip(&self.inv_mass) {
+            *a = (*a + alpha * g) * w;
+        }
+        if let Some(pr) = probe {
+            pr.carrier_reaction = -torques.load;
+        }
+        alpha
+    }
+
+    /// Every force but those proportional to θ'', the input torque and the
+    /// load's: meshes, bearings, supports, the rotating frame's velocity terms.
+    fn internal_forces(
+        &self,
+        kin: &Kinematics,
+        q: &[f64],
+        v: &[f64],
+        f: &mut [f64],
+        mode: Stiffness,
+        mut probe: Option<&mut Probe>,
+    ) {
+        f.iter_mut().for_each(|a| *a = 0.0);
+        let (theta_c, omega, _) = self.carrier(kin);
+        self.add_meshes(kin, q, v, f, mode, probe.as_deref_mut());
+        self.add_planet_bearings(kin, q, v, f, probe.as_deref_mut());
+        self.add_central_supports(kin, theta_c, omega, q, v, f, probe);
+        self.add_frame_terms(omega, q, v, f);
     }
 
     /// Meshes that only push (physics.md §6): with d the drive-line
@@ -469,42 +569,64 @@ impl DynamicModel {
         }
     }
 
-    /// Gyroscopic, centripetal and Euler forces of the rotating frame, the
-    /// planets' centrifugal force, and the inertia of the nominal rotation.
-    fn add_frame_terms(
-        &self,
-        kin: &Kinematics,
-        omega: f64,
-        omega_dot: f64,
-        q: &[f64],
-        v: &[f64],
-        f: &mut [f64],
-    ) {
-        let b = &self.system.bodies;
-        let a = self.system.radius[0];
-        let zs_zp = self.teeth[0] / self.teeth[1];
-        let nominal = [
-            (b.carrier, self.system.radius[0], omega_dot),
-            (b.ring, self.system.radius[1], 0.0),
-            (b.sun, self.system.radius[2], omega_dot + kin.acceleration),
-        ];
-        let planet = (
-            b.planet,
-            self.system.radius[3],
-            omega_dot - kin.acceleration * zs_zp,
-        );
-        let bodies = nominal
+    /// Each body with its radius r (u = r θ), in coordinate order, without allocating.
+    fn bodies(&self) -> impl Iterator<Item = (Body, f64)> + '_ {
+        let (b, r) = (&self.system.bodies, &self.system.radius);
+        [(b.carrier, r[0]), (b.ring, r[1]), (b.sun, r[2])]
             .into_iter()
-            .chain(std::iter::repeat_n(planet, self.system.planets.len()));
-        for (k, (body, r, alpha)) in bodies.enumerate() {
+            .chain(std::iter::repeat_n(
+                (b.planet, r[3]),
+                self.system.planets.len(),
+            ))
+    }
+
+    /// Gyroscopic and centripetal forces of the rotating frame and the
+    /// planets' centrifugal force.
+    fn add_frame_terms(&self, omega: f64, q: &[f64], v: &[f64], f: &mut [f64]) {
+        let b = &self.system.bodies;
+        for (k, (body, _)) in self.bodies().enumerate() {
             let i = 3 * k;
             let m = body.mass;
-            f[i] += m * (2.0 * omega * v[i + 1] + omega * omega * q[i] + omega_dot * q[i + 1]);
-            f[i + 1] += m * (-2.0 * omega * v[i] + omega * omega * q[i + 1] - omega_dot * q[i]);
-            f[i + 2] -= body.inertia * alpha / r;
+            f[i] += m * (2.0 * omega * v[i + 1] + omega * omega * q[i]);
+            f[i + 1] += m * (-2.0 * omega * v[i] + omega * omega * q[i + 1]);
         }
+        let a = self.system.radius[0];
         for n in 0..self.system.planets.len() {
             f[planet_offset(n)] += b.planet.mass * a * omega * omega;
+        }
+    }
+
+    /// The forces proportional to the rigid-body acceleration θ'' = `alpha`
+    /// (the sun's relative to the carrier): the inertia of the nominal
+    /// rotation (each body's polar inertia times its angular acceleration,
+    /// the planets' mass carried round on their pins, −m a Ω̇_c along η) and
+    /// the Euler force −m Ω̇_c × r of the rotating frame on every
+    /// displacement, with Ω̇_c = θ'' z_s/z_r. Linear in `alpha`:
+    /// [`DynamicModel::accelerations_free`] solves for it.
+    fn add_rotation_inertia(&self, alpha: f64, q: &[f64], f: &mut [f64]) {
+        let (_, _, omega_dot) = self.carrier(&Kinematics {
+            acceleration: alpha,
+            ..Kinematics::default()
+        });
+        let zs_zp = self.teeth[0] / self.teeth[1];
+        let a = self.system.radius[0];
+        for (k, (body, r)) in self.bodies().enumerate() {
+            let i = 3 * k;
+            let m = body.mass;
+            // Angular acceleration of the body: the carrier's, the sun's
+            // (Ω̇_c + θ''), a planet's (Ω̇_c − θ'' z_s/z_p), the ring held.
+            let angular = match k {
+                0 => omega_dot,
+                1 => 0.0,
+                2 => omega_dot + alpha,
+                _ => omega_dot - alpha * zs_zp,
+            };
+            f[i] += m * omega_dot * q[i + 1];
+            f[i + 1] -= m * omega_dot * q[i];
+            f[i + 2] -= body.inertia * angular / r;
+            if k >= 3 {
+                f[i + 1] -= m * a * omega_dot;
+            }
         }
     }
 
@@ -520,12 +642,26 @@ impl DynamicModel {
         input_torque: f64,
         stiffness: Stiffness,
     ) -> Result<Vec<f64>, ModelError> {
+        self.quasi_static_equilibrium(rate, 0.0, input_torque, stiffness)
+    }
+
+    /// The equilibrium of [`DynamicModel::static_equilibrium`] in a frame
+    /// whose rigid rotation accelerates at θ'' = `acceleration`: the
+    /// inertia of the nominal rotation loads the meshes as the torque does
+    /// (a free rotation that starts accelerating starts there).
+    pub fn quasi_static_equilibrium(
+        &self,
+        rate: f64,
+        acceleration: f64,
+        input_torque: f64,
+        stiffness: Stiffness,
+    ) -> Result<Vec<f64>, ModelError> {
         let n = self.dofs();
         let inputs = Inputs {
             kinematics: Kinematics {
                 angle: 0.0,
                 rate,
-                acceleration: 0.0,
+                acceleration,
             },
             input_torque,
             stiffness,
@@ -596,6 +732,13 @@ impl DynamicModel {
             ..Probe::default()
         }
     }
+}
+
+/// The largest number of coordinates, 3(12 + 3): sizes scratch arrays.
+const MAX_DOFS: usize = 45;
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// The rigid-body rotation normalised to φᵀMφ = 1, if sun and carrier are

@@ -154,6 +154,18 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
         "m/s2",
         "radial housing acceleration at the sensor, with the planet-pass transmission path".into(),
     ));
+    // The shaft ends (the ports): power in = input_torque × input_speed,
+    // power out = output_torque × output_speed.
+    out.push(spec(
+        "input_torque".into(),
+        "N.m",
+        "torque the input shaft delivers into the gearbox (on the sun)".into(),
+    ));
+    out.push(spec(
+        "input_speed".into(),
+        "rad/s",
+        "sun (input shaft) speed, with its torsional vibration".into(),
+    ));
     out.push(spec(
         "output_torque".into(),
         "N.m",
@@ -266,8 +278,10 @@ pub fn evaluate_outputs(x: &OutputInputs<'_>, out: &mut Vec<f64>) {
     } else {
         sys.supports[0].torsional * x.q[uc] / a
     };
+    out.push(x.input_torque);
+    out.push(x.model.sun_speed(x.kin.rate, x.v));
     out.push(torque);
-    out.push(w + x.v[uc] / a);
+    out.push(x.model.carrier_speed(x.kin.rate, x.v));
 }
 
 /// Radial housing acceleration at the sensor: the ring's own acceleration

@@ -9,7 +9,7 @@ use std::panic::{AssertUnwindSafe, PanicHookInfo};
 use std::sync::Once;
 
 use super::instance::{mask, Instance, Phase, Snapshot, Status};
-use super::resources::planets_from_resources;
+use super::resources::variant_from_resources;
 
 pub type Fmi2Component = *mut c_void;
 pub type Fmi2Status = c_int;
@@ -235,10 +235,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return std::ptr::null_mut();
         }
         let made =
-            planets_from_resources(c_str(resource_location).as_deref()).and_then(|planets| {
+            variant_from_resources(c_str(resource_location).as_deref()).and_then(|variant| {
                 let guid = c_str(guid).unwrap_or_default();
                 let log = Box::new(move |s: Status, c: &str, m: &str| master.call(s, c, m));
-                Instance::new(&name, &guid, planets, log)
+                Instance::new(&name, &guid, variant, log)
             });
         match made {
             Ok(mut inst) => {

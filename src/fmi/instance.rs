@@ -5,7 +5,9 @@
 use std::f64::consts::PI;
 
 use super::model_description::guid;
-use super::variables::{choice_codes, variables, Role, Source, VarType, Variable, INDICATORS};
+use super::variables::{
+    choice_codes, variables, Role, Source, VarType, Variable, Variant, INDICATORS,
+};
 use crate::analysis::{crest_factor, kurtosis, peak, rms};
 use crate::dynamics::codec::{DecodeError, Decoder, Encoder};
 use crate::dynamics::{output_specs, Simulation, SimulationError};
@@ -132,6 +134,8 @@ impl RevolutionStats {
 struct Derived {
     modal: Vec<f64>,
     characteristic: [f64; 5],
+    /// Ratio and inertia referred to the input shaft ([`super::RIGID_SET`]).
+    rigid_set: [f64; 2],
 }
 
 /// The part of an instance that an FMU state captures.
@@ -143,8 +147,10 @@ pub struct Snapshot {
     start_time: f64,
     stop_time: Option<f64>,
     tolerance: Option<f64>,
-    /// Parameters the simulation was built from (operating point included).
+    /// Parameters the simulation was built from (the start's operating
+    /// point included), and the inputs it started with.
     built_from: Option<Params>,
+    built_inputs: [f64; 2],
     sim: Option<Simulation>,
     outputs: Vec<f64>,
     derived: Option<Derived>,
@@ -155,7 +161,7 @@ pub struct Snapshot {
 /// One FMU instance.
 pub struct Instance {
     pub name: String,
-    planets: usize,
+    variant: Variant,
     vars: Vec<Variable>,
     logger: Logger,
     /// Enabled log categories, as in [`super::LOG_CATEGORIES`]; all when debug logging is on with none named.
@@ -167,20 +173,23 @@ pub struct Instance {
 
 /// Magic and version of the serialised FMU state.
 const STATE_MAGIC: &[u8; 8] = b"PGBXSTAT";
-const STATE_VERSION: u64 = 1;
+const STATE_VERSION: u64 = 2;
 
 impl Instance {
-    /// A new instance for `planets` planets, or the reason it cannot be made.
+    /// A new instance of the FMU `variant` (a planet count alone: the
+    /// original ports), or the reason it cannot be made.
     pub fn new(
         name: &str,
         guid_given: &str,
-        planets: usize,
+        variant: impl Into<Variant>,
         logger: Logger,
     ) -> Result<Instance, String> {
+        let variant = variant.into();
+        let planets = variant.planets;
         if name.is_empty() {
             return Err("fmi2Instantiate: instanceName is empty".into());
         }
-        let expected = guid(planets);
+        let expected = guid(variant);
         if guid_given != expected {
             return Err(format!(
                 "fmi2Instantiate: GUID {guid_given} does not match this binary's {expected} (a model description from another build or planet count?)"
@@ -194,21 +203,31 @@ impl Instance {
             .iter()
             .position(|o| o.name == "sensor.acceleration")
             .expect("sensor output exists");
+        let vars = variables(variant);
+        let start = |k: usize| match vars.iter().find(|v| v.source == Source::Input(k)) {
+            Some(Variable {
+                start: Some(Value::Real(x)),
+                ..
+            }) => *x,
+            _ => unreachable!("both inputs are Real variables with a start"),
+        };
+        let inputs = [start(0), start(1)];
         Ok(Instance {
             name: name.to_string(),
-            planets,
-            vars: variables(planets),
+            variant,
+            vars,
             logger,
             categories: [true, true, true, true, false],
             debug_logging: false,
             s: Snapshot {
                 phase: Phase::Instantiated,
-                inputs: [params.operating_input_torque, params.operating_input_speed],
+                inputs,
                 params,
                 start_time: 0.0,
                 stop_time: None,
                 tolerance: None,
                 built_from: None,
+                built_inputs: inputs,
                 sim: None,
                 outputs: Vec::new(),
                 derived: None,
@@ -344,12 +363,14 @@ impl Instance {
             return Ok(());
         }
         let mut p = self.s.params.clone();
-        p.operating_input_torque = self.s.inputs[0];
-        p.operating_input_speed = self.s.inputs[1];
         if let Some(tol) = self.s.tolerance {
             p.simulation_tolerance = tol;
         }
-        let mut sim = Simulation::new(&p).map_err(|e| e.to_string())?;
+        let drive = self.variant.ports.drive();
+        let mut sim =
+            Simulation::with_drive(&p, drive, self.s.inputs).map_err(|e| e.to_string())?;
+        // The parameters with the start's operating point (the inputs' part of it).
+        let p = sim.model.params().clone();
         let gears = crate::gear::GearSetStiffness::new(&p).map_err(|e| e.to_string())?;
         for w in gears.warnings.iter().chain(sim.notes()) {
             self.log(Status::Warning, w);
@@ -361,6 +382,7 @@ impl Instance {
         self.s.indicators = RevolutionStats::default();
         self.s.sim = Some(sim);
         self.s.built_from = Some(p);
+        self.s.built_inputs = self.s.inputs;
         Ok(())
     }
 
@@ -373,8 +395,8 @@ impl Instance {
     pub fn reset(&mut self) -> Status {
         let fresh = Instance::new(
             &self.name,
-            &guid(self.planets),
-            self.planets,
+            &guid(self.variant),
+            self.variant,
             Box::new(|_, _, _| {}),
         )
         .expect("a fresh instance of the same model");
@@ -432,6 +454,7 @@ impl Instance {
                 derived.and_then(|d| d.modal.get(k).copied()).unwrap_or(0.0)
             }
             Source::Characteristic(k) => derived.map_or(0.0, |d| d.characteristic[k]),
+            Source::RigidSet(k) => derived.map_or(0.0, |d| d.rigid_set[k]),
         }
     }
 
@@ -628,8 +651,8 @@ impl Instance {
         times.push(t_end);
         let (sensor, outputs) = (self.sensor_output, &mut self.s.outputs);
         let zs_over_zr = sim.carrier_angle(1.0);
-        let [torque, speed] = self.s.inputs;
-        let result = sim.advance(t_end, speed, torque, &times, Some(STEP_BUDGET), |smp| {
+        let inputs = self.s.inputs;
+        let result = sim.advance_inputs(t_end, inputs, &times, Some(STEP_BUDGET), |smp| {
             if smp.time < t_end {
                 ind.push(smp.kinematics.angle * zs_over_zr, smp.outputs[sensor]);
                 ind.last_sample = smp.time;
@@ -703,8 +726,9 @@ impl Instance {
         e.f64(s.last_successful_time);
         e.bool(s.sim.is_some());
         if let (Some(sim), Some(p)) = (&s.sim, &s.built_from) {
-            e.f64(p.operating_input_torque);
-            e.f64(p.operating_input_speed);
+            for &x in &s.built_inputs {
+                e.f64(x);
+            }
             e.f64(p.simulation_tolerance);
             sim.save(&mut e);
             e.f64s(&s.outputs);
@@ -721,7 +745,7 @@ impl Instance {
         let mut out = Vec::with_capacity(payload.len() + 64);
         out.extend_from_slice(STATE_MAGIC);
         out.extend_from_slice(&STATE_VERSION.to_le_bytes());
-        let g = guid(self.planets);
+        let g = guid(self.variant);
         out.extend_from_slice(&(g.len() as u64).to_le_bytes());
         out.extend_from_slice(g.as_bytes());
         out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
@@ -748,7 +772,7 @@ impl Instance {
             return Err(format!("implausible GUID length {glen}"));
         }
         let g = take(&mut d, glen)?;
-        let mine = guid(self.planets);
+        let mine = guid(self.variant);
         if g != mine.as_bytes() {
             return Err(format!(
                 "state of another FMU (GUID {}), this is {mine}",
@@ -784,7 +808,7 @@ impl Instance {
             let v = get_value(d)?;
             params.set(i, v).map_err(|e| DecodeError(e.to_string()))?;
         }
-        if params.planet_count as usize != self.planets {
+        if params.planet_count as usize != self.variant.planets {
             return Err(DecodeError("planet count differs".into()));
         }
         let inputs = d.f64s(2)?;
@@ -800,16 +824,7 @@ impl Instance {
         if !times_finite || !inputs.iter().all(|x| x.is_finite()) {
             return Err(DecodeError("non-finite input, time or tolerance".into()));
         }
-        for (k, &x) in inputs.iter().enumerate() {
-            let v = self
-                .vars
-                .iter()
-                .find(|v| v.source == Source::Input(k))
-                .expect("both inputs are variables");
-            if !(v.min.unwrap_or(f64::MIN)..=v.max.unwrap_or(f64::MAX)).contains(&x) {
-                return Err(DecodeError(format!("{} = {x} is out of range", v.name)));
-            }
-        }
+        self.check_input_ranges(&inputs)?;
         let mut s = Snapshot {
             phase,
             params,
@@ -818,6 +833,7 @@ impl Instance {
             stop_time,
             tolerance,
             built_from: None,
+            built_inputs: [inputs[0], inputs[1]],
             sim: None,
             outputs: Vec::new(),
             derived: None,
@@ -826,20 +842,23 @@ impl Instance {
         };
         if d.bool()? {
             let mut p = s.params.clone();
-            for name in [
-                "operating.input_torque",
-                "operating.input_speed",
-                "simulation.tolerance",
-            ] {
-                p.set_by_name(name, Value::Real(d.f64()?))
-                    .map_err(|e| DecodeError(e.to_string()))?;
+            let built = [d.f64()?, d.f64()?];
+            if !built.iter().all(|x| x.is_finite()) {
+                return Err(DecodeError("non-finite start inputs".into()));
             }
-            let mut sim = Simulation::new(&p).map_err(|e| DecodeError(e.to_string()))?;
+            self.check_input_ranges(&built)?;
+            p.set_by_name("simulation.tolerance", Value::Real(d.f64()?))
+                .map_err(|e| DecodeError(e.to_string()))?;
+            s.built_inputs = built;
+            let drive = self.variant.ports.drive();
+            let mut sim = Simulation::with_drive(&p, drive, s.built_inputs)
+                .map_err(|e| DecodeError(e.to_string()))?;
+            let p = sim.model.params().clone();
             sim.load(d)?;
             let gears =
                 crate::gear::GearSetStiffness::new(&p).map_err(|e| DecodeError(e.to_string()))?;
             s.derived = Some(derive(&p, &gears).map_err(DecodeError)?);
-            s.outputs = d.f64s(output_specs(self.planets).len() + INDICATORS.len())?;
+            s.outputs = d.f64s(output_specs(self.variant.planets).len() + INDICATORS.len())?;
             let start_angle = d.f64()?;
             let last_sample = d.f64()?;
             let last = d.f64s(4)?;
@@ -879,6 +898,21 @@ impl Instance {
         }
         d.finished()?;
         Ok(s)
+    }
+
+    /// Inputs within their variables' ranges.
+    fn check_input_ranges(&self, inputs: &[f64]) -> Result<(), DecodeError> {
+        for (k, &x) in inputs.iter().enumerate() {
+            let v = self
+                .vars
+                .iter()
+                .find(|v| v.source == Source::Input(k))
+                .expect("both inputs are variables");
+            if !(v.min.unwrap_or(f64::MIN)..=v.max.unwrap_or(f64::MAX)).contains(&x) {
+                return Err(DecodeError(format!("{} = {x} is out of range", v.name)));
+            }
+        }
+        Ok(())
     }
 
     /// The variable table (for the C layer's size checks).
@@ -942,7 +976,8 @@ fn get_option(d: &mut Decoder<'_>) -> Result<Option<f64>, DecodeError> {
     Ok(some.then_some(x))
 }
 
-/// Modal and characteristic frequencies at the initial operating point.
+/// Modal and characteristic frequencies at the initial operating point, the
+/// rigid set's ratio and inertia.
 fn derive(p: &Params, gears: &crate::gear::GearSetStiffness) -> Result<Derived, String> {
     let sys = PlanetarySystem::new(p, gears).map_err(|e| e.to_string())?;
     let modal = modal_analysis(&sys).frequencies_hz;
@@ -958,5 +993,6 @@ fn derive(p: &Params, gears: &crate::gear::GearSetStiffness) -> Result<Derived, 
     Ok(Derived {
         modal,
         characteristic: [g.mesh_frequency_hz(ws), fc, n * (fs - fc), n * fc, bearing],
+        rigid_set: [1.0 / g.carrier_speed(1.0), sys.input_equivalent_inertia()],
     })
 }

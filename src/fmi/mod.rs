@@ -10,7 +10,8 @@ mod variables;
 
 pub use instance::{mask, Instance, Logger, Phase, Snapshot, Status};
 pub use model_description::{guid, model_description_xml, LOG_CATEGORIES, MODEL_IDENTIFIER};
-pub use resources::{planets_from_resources, resources_text, RESOURCES_FILE};
+pub use resources::{resources_text, variant_from_resources, RESOURCES_FILE};
 pub use variables::{
-    variables, Role, Source, VarType, Variable, CHARACTERISTIC, INDICATORS, INPUTS,
+    variables, Ports, Role, Source, VarType, Variable, Variant, CHARACTERISTIC, INDICATORS,
+    RIGID_SET,
 };

@@ -5,7 +5,7 @@ use std::io::Cursor;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use super::variables::{variables, Role, VarType, Variable};
+use super::variables::{variables, Ports, Role, VarType, Variable, Variant};
 use crate::params::Value;
 
 /// The model identifier: the shared library's and the FMU archive's name.
@@ -48,6 +48,7 @@ fn unit_definition(unit: &str) -> Option<([i32; 4], DisplayUnits)> {
         "N.m" => ([1, 2, -2, 0], &[]),
         "N/m" => ([1, 0, -2, 0], &[]),
         "N.m/rad" => ([1, 2, -2, -1], &[]),
+        "N.m.s/rad" => ([1, 2, -1, -1], &[]),
         "Pa" => ([1, -1, -2, 0], &[]),
         "kg" => ([1, 0, 0, 0], &[]),
         "kg.m2" => ([1, 2, 0, 0], &[]),
@@ -59,11 +60,18 @@ fn unit_definition(unit: &str) -> Option<([i32; 4], DisplayUnits)> {
 }
 
 /// A GUID derived from everything the binary and the description must agree
-/// on: names, value references, types, roles and start values.
-pub fn guid(planets: usize) -> String {
+/// on: planet count, ports, names, value references, types, roles and start
+/// values.
+pub fn guid(variant: impl Into<Variant>) -> String {
+    let variant = variant.into();
     // FNV-1a, 64 bits, over two seeds: a stable 128-bit digest.
-    let mut text = format!("{}|{}|", env!("CARGO_PKG_VERSION"), planets);
-    for v in variables(planets) {
+    let mut text = format!(
+        "{}|{}|{}|",
+        env!("CARGO_PKG_VERSION"),
+        variant.planets,
+        variant.ports.name()
+    );
+    for v in variables(variant) {
         text.push_str(&format!(
             "{}:{}:{:?}:{:?}:{:?};",
             v.name, v.value_reference, v.var_type, v.role, v.start
@@ -90,28 +98,40 @@ fn fmt_real(x: f64) -> String {
     format!("{x:e}")
 }
 
-/// The model description of the FMU for `planets` planets.
-pub fn model_description_xml(planets: usize) -> String {
-    let vars = variables(planets);
+/// The model description of the FMU `variant` (a planet count alone: the
+/// original ports).
+pub fn model_description_xml(variant: impl Into<Variant>) -> String {
+    let variant = variant.into();
+    let vars = variables(variant);
     let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
     let io = |r: std::io::Result<()>| r.expect("writing to memory cannot fail");
     io(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
-    let guid = guid(planets);
-    let root = w
-        .create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "2.0"),
-            ("modelName", "PlanetaryGearbox"),
-            ("guid", guid.as_str()),
-            ("description", "Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings"),
-            ("author", "planetary_gearbox developers"),
-            ("version", env!("CARGO_PKG_VERSION")),
-            ("license", "MIT"),
-            ("generationTool", concat!("planetary_gearbox fmu_build ", env!("CARGO_PKG_VERSION"))),
-            ("generationDateAndTime", GENERATION_DATE),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ]);
+    let guid = guid(variant);
+    let name = format!("{MODEL_IDENTIFIER}{}", variant.ports.suffix());
+    let description = format!(
+        "Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings{}",
+        match variant.ports {
+            Ports::Prescribed => "",
+            Ports::Torque => "; torque ports: input and load torque in, input and output speed out",
+            Ports::Speed => "; speed ports: input and output shaft speeds in, input and output torque out",
+        }
+    );
+    let root = w.create_element("fmiModelDescription").with_attributes([
+        ("fmiVersion", "2.0"),
+        ("modelName", name.as_str()),
+        ("guid", guid.as_str()),
+        ("description", description.as_str()),
+        ("author", "planetary_gearbox developers"),
+        ("version", env!("CARGO_PKG_VERSION")),
+        ("license", "MIT"),
+        (
+            "generationTool",
+            concat!("planetary_gearbox fmu_build ", env!("CARGO_PKG_VERSION")),
+        ),
+        ("generationDateAndTime", GENERATION_DATE),
+        ("variableNamingConvention", "structured"),
+        ("numberOfEventIndicators", "0"),
+    ]);
     let written = root.write_inner_content(|w| {
         w.create_element("CoSimulation")
             .with_attributes([

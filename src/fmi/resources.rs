@@ -1,33 +1,39 @@
 //! The FMU's `resources/` folder: one file, written by fmu_build and read by
-//! fmi2Instantiate, that says which planet count (and so which variable
-//! table and GUID) the archive was made for. An FMU whose resources are
+//! fmi2Instantiate, that says which planet count and ports (and so which
+//! variable table and GUID) the archive was made for: every FMU carries the
+//! same binaries. An FMU whose resources are
 //! missing, unreadable or from another build is refused at instantiation
 //! with a message naming the file and what is wrong, instead of running
 //! with a planet count it guessed.
 //!
-//! The in-process Rust API ([`super::Instance::new`]) takes the planet count
+//! The in-process Rust API ([`super::Instance::new`]) takes the variant
 //! directly and reads no resources.
 
 use std::path::PathBuf;
 
 use super::model_description::guid;
+use super::variables::{Ports, Variant};
 
 /// The file's name inside `resources/`.
 pub const RESOURCES_FILE: &str = "build.txt";
 
-/// The file's text for an FMU of `planets` planets: the planet count and
-/// the GUID of this binary's model description for that count.
-pub fn resources_text(planets: usize) -> String {
+/// The file's text for the FMU `variant`: the planet count, the ports and
+/// the GUID of this binary's model description for them.
+pub fn resources_text(variant: impl Into<Variant>) -> String {
+    let variant = variant.into();
     format!(
-        "# Written by fmu_build; fmi2Instantiate checks both lines against its binary.\nplanet.count = {planets}\nguid = {}\n",
-        guid(planets)
+        "# Written by fmu_build; fmi2Instantiate checks these lines against its binary.\nplanet.count = {}\nports = {}\nguid = {}\n",
+        variant.planets,
+        variant.ports.name(),
+        guid(variant)
     )
 }
 
-/// The planet count an FMU's resources were made for, checked against this
-/// binary, from fmi2Instantiate's `fmuResourceLocation` (a `file:` URI);
-/// or the reason the instance cannot be made.
-pub fn planets_from_resources(location: Option<&str>) -> Result<usize, String> {
+/// The variant (planet count and ports) an FMU's resources were made for,
+/// checked against this binary, from fmi2Instantiate's
+/// `fmuResourceLocation` (a `file:` URI); or the reason the instance cannot
+/// be made.
+pub fn variant_from_resources(location: Option<&str>) -> Result<Variant, String> {
     let what = "fmi2Instantiate: fmuResourceLocation";
     let uri = match location {
         None => return Err(format!("{what} is NULL: this FMU needs its resources folder (resources/{RESOURCES_FILE}: planet count and GUID of the build)")),
@@ -65,14 +71,24 @@ pub fn planets_from_resources(location: Option<&str>) -> Result<usize, String> {
                 "planet.count = {count} is not a planet count from 1 to 12"
             ))
         })?;
+    let named = field("ports")?;
+    let ports = Ports::from_name(&named).ok_or_else(|| {
+        let known: Vec<&str> = Ports::NAMES.iter().map(|(_, n)| *n).collect();
+        bad(format!(
+            "ports = {named} is not one of {}",
+            known.join(", ")
+        ))
+    })?;
+    let variant = Variant { planets, ports };
     let recorded = field("guid")?;
-    let expected = guid(planets);
+    let expected = guid(variant);
     if recorded != expected {
         return Err(bad(format!(
-            "written for GUID {recorded}, but this binary's GUID for {planets} planets is {expected}: the resources come from another build of the FMU"
+            "written for GUID {recorded}, but this binary's GUID for {planets} planets and {} ports is {expected}: the resources come from another build of the FMU",
+            ports.name()
         )));
     }
-    Ok(planets)
+    Ok(variant)
 }
 
 /// A small text file, read with plain open and read calls: `fs::read_to_string`
@@ -170,7 +186,7 @@ mod tests {
 
     #[test]
     fn resources_name_their_problem() {
-        let err = |loc: Option<&str>| planets_from_resources(loc).unwrap_err();
+        let err = |loc: Option<&str>| variant_from_resources(loc).unwrap_err();
         assert!(
             err(None).contains("fmuResourceLocation is NULL"),
             "{}",
@@ -188,7 +204,17 @@ mod tests {
         );
         let file = dir.join(RESOURCES_FILE);
         std::fs::write(&file, resources_text(4)).unwrap();
-        assert_eq!(planets_from_resources(Some(&uri)), Ok(4));
+        assert_eq!(variant_from_resources(Some(&uri)), Ok(Variant::from(4)));
+        let torque = Variant {
+            planets: 5,
+            ports: Ports::Torque,
+        };
+        std::fs::write(&file, resources_text(torque)).unwrap();
+        assert_eq!(variant_from_resources(Some(&uri)), Ok(torque));
+        std::fs::write(&file, resources_text(4).replace("prescribed", "torque")).unwrap();
+        assert!(err(Some(&uri)).contains("another build"));
+        std::fs::write(&file, resources_text(4).replace("prescribed", "torques")).unwrap();
+        assert!(err(Some(&uri)).contains("ports = torques is not one of prescribed, torque, speed"));
         std::fs::write(&file, resources_text(3).replace(&guid(3), &guid(4))).unwrap();
         let foreign = err(Some(&uri));
         assert!(foreign.contains("another build"), "{foreign}");

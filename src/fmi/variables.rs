@@ -1,9 +1,186 @@
 //! The FMU's one variable table: every value reference, its type, causality,
 //! unit and start value. The model description is generated from it and the
 //! C interface reads and writes through it, so the two cannot drift apart.
+//!
+//! One table per [`Variant`]: the planet count and the [`Ports`], which
+//! decide what the two shaft ends take in and give out.
 
-use crate::dynamics::output_specs;
+use crate::dynamics::{output_specs, Drive};
 use crate::params::{Kind, Params, Value, PARAMETERS};
+
+/// What the FMU's shaft ends take in and give out (physics.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Ports {
+    /// The original FMU: input torque and input speed in (the speed is
+    /// prescribed), output torque and output speed out.
+    Prescribed,
+    /// `PlanetaryGearbox_TorquePorts`: input torque and load torque in, input
+    /// and output speed out; the rigid rotation is integrated.
+    Torque,
+    /// `PlanetaryGearbox_SpeedPorts`: input and output speed in (at the far
+    /// ends of torsional shafts), input and output torque out.
+    Speed,
+}
+
+impl Ports {
+    /// The name fmu_build's `--ports` and the resources use.
+    pub const NAMES: [(Ports, &'static str); 3] = [
+        (Ports::Prescribed, "prescribed"),
+        (Ports::Torque, "torque"),
+        (Ports::Speed, "speed"),
+    ];
+
+    pub fn name(self) -> &'static str {
+        Ports::NAMES
+            .iter()
+            .find(|(p, _)| *p == self)
+            .expect("every ports is named")
+            .1
+    }
+
+    pub fn from_name(name: &str) -> Option<Ports> {
+        Ports::NAMES
+            .iter()
+            .find(|(_, n)| *n == name)
+            .map(|(p, _)| *p)
+    }
+
+    /// The suffix of the FMU's file and model name: "", "_TorquePorts", "_SpeedPorts".
+    pub fn suffix(self) -> &'static str {
+        match self {
+            Ports::Prescribed => "",
+            Ports::Torque => "_TorquePorts",
+            Ports::Speed => "_SpeedPorts",
+        }
+    }
+
+    /// The simulation's drive; its two inputs are the FMU's, in order.
+    pub fn drive(self) -> Drive {
+        match self {
+            Ports::Prescribed => Drive::Prescribed,
+            Ports::Torque => Drive::Torques,
+            Ports::Speed => Drive::ShaftSpeeds,
+        }
+    }
+
+    /// The two inputs: name, unit, description (the drive's order).
+    fn inputs(self) -> [(&'static str, &'static str, &'static str); 2] {
+        const INPUT_TORQUE: (&str, &str, &str) =
+            ("input_torque", "N.m", "torque on the sun (input shaft)");
+        match self {
+            Ports::Prescribed => [
+                INPUT_TORQUE,
+                (
+                    "input_speed",
+                    "rad/s",
+                    "speed of the sun (input shaft); the ring is fixed",
+                ),
+            ],
+            Ports::Torque => [
+                INPUT_TORQUE,
+                (
+                    "load_torque",
+                    "N.m",
+                    "torque the load applies to the carrier (output shaft), positive against positive rotation",
+                ),
+            ],
+            Ports::Speed => [
+                (
+                    "input_speed",
+                    "rad/s",
+                    "speed of the input shaft's far end (the motor's); the shaft turns the sun",
+                ),
+                (
+                    "output_speed",
+                    "rad/s",
+                    "speed of the output shaft's far end (the load's); the carrier turns the shaft",
+                ),
+            ],
+        }
+    }
+
+    /// Outputs of the output table the ports do not give out: the inputs,
+    /// and with torque ports `output_torque` (it is the load torque).
+    fn hidden_outputs(self) -> &'static [&'static str] {
+        match self {
+            Ports::Prescribed => &["input_torque", "input_speed"],
+            Ports::Torque => &["input_torque", "output_torque"],
+            Ports::Speed => &["input_speed", "output_speed"],
+        }
+    }
+
+    /// Parameters the FMU does not expose: those an input sets, and with a
+    /// free rotation the sun's and carrier's torsional supports (the shafts
+    /// are the ports) and the shafts' compliance where there is none.
+    fn hidden_parameters(self) -> &'static [&'static str] {
+        const COMPLIANCE: [&str; 4] = [
+            "input_shaft.stiffness",
+            "input_shaft.damping",
+            "output_shaft.stiffness",
+            "output_shaft.damping",
+        ];
+        const PRESCRIBED: [&str; 8] = [
+            "operating.input_speed",
+            "operating.input_torque",
+            "input_shaft.inertia",
+            "output_shaft.inertia",
+            COMPLIANCE[0],
+            COMPLIANCE[1],
+            COMPLIANCE[2],
+            COMPLIANCE[3],
+        ];
+        const TORQUE: [&str; 7] = [
+            "operating.input_torque",
+            "sun.torsional_stiffness",
+            "carrier.torsional_stiffness",
+            COMPLIANCE[0],
+            COMPLIANCE[1],
+            COMPLIANCE[2],
+            COMPLIANCE[3],
+        ];
+        const SPEED: [&str; 3] = [
+            "operating.input_speed",
+            "sun.torsional_stiffness",
+            "carrier.torsional_stiffness",
+        ];
+        match self {
+            Ports::Prescribed => &PRESCRIBED,
+            Ports::Torque => &TORQUE,
+            Ports::Speed => &SPEED,
+        }
+    }
+
+    /// What an operating-point parameter means where the ports leave it a
+    /// parameter: the start of the integrated rotation.
+    fn parameter_description(self, name: &str) -> Option<&'static str> {
+        match (self, name) {
+            (Ports::Torque, "operating.input_speed") => Some(
+                "Sun (input) speed at the start, either sign or 0; the rotation is then integrated from the torques",
+            ),
+            (Ports::Speed, "operating.input_torque") => Some(
+                "Torque the shafts carry at the start (their initial twist; the carrier's is ratio times it)",
+            ),
+            _ => None,
+        }
+    }
+}
+
+/// One FMU: the planet count and the ports. A planet count alone is the
+/// original ports' FMU.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Variant {
+    pub planets: usize,
+    pub ports: Ports,
+}
+
+impl From<usize> for Variant {
+    fn from(planets: usize) -> Variant {
+        Variant {
+            planets,
+            ports: Ports::Prescribed,
+        }
+    }
+}
 
 /// FMI base type of a variable.
 ///
@@ -37,7 +214,7 @@ pub enum Role {
 pub enum Source {
     /// Row of [`PARAMETERS`].
     Parameter(usize),
-    /// 0: input torque, 1: input speed.
+    /// Input k of the ports ([`Ports::drive`]'s order).
     Input(usize),
     /// Index into [`output_specs`], then the running indicators after them.
     Output(usize),
@@ -45,6 +222,8 @@ pub enum Source {
     ModalFrequency(usize),
     /// Characteristic frequency k of [`CHARACTERISTIC`].
     Characteristic(usize),
+    /// Rigid-set quantity k of [`RIGID_SET`].
+    RigidSet(usize),
 }
 
 /// One scalar variable.
@@ -63,22 +242,6 @@ pub struct Variable {
     pub max: Option<f64>,
     pub source: Source,
 }
-
-/// The input variables: name, unit, display unit, description.
-pub const INPUTS: [(&str, &str, Option<&str>, &str); 2] = [
-    (
-        "input_torque",
-        "N.m",
-        None,
-        "torque on the sun (input shaft)",
-    ),
-    (
-        "input_speed",
-        "rad/s",
-        Some("rpm"),
-        "speed of the sun (input shaft); the ring is fixed",
-    ),
-];
 
 /// Running condition indicators of the sensor signal, over the last whole
 /// carrier revolution (0 until one has completed).
@@ -120,18 +283,31 @@ pub const CHARACTERISTIC: [(&str, &str); 5] = [
     ),
 ];
 
-/// Parameters the FMU does not expose: the operating point is the inputs'.
-const NOT_EXPOSED: [&str; 2] = ["operating.input_speed", "operating.input_torque"];
+/// Calculated parameters of the rigid set: name, unit, description.
+pub const RIGID_SET: [(&str, &str, &str); 2] = [
+    (
+        "ratio",
+        "1",
+        "speed ratio input/output speed = output/input torque of the rigid set, 1 + z_r/z_s (ring fixed)",
+    ),
+    (
+        "inertia.input_equivalent",
+        "kg.m2",
+        "inertia of the whole rigid set (gears, planets carried round, shaft inertias) referred to the input shaft: kinetic energy 1/2 J input_speed^2",
+    ),
+];
 
 /// Parameters that only affect outputs, so they may change between steps.
 const TUNABLE: [&str; 2] = ["sensor.angle", "sensor.window"];
 
-/// The variable table of the FMU for `planets` planets.
-pub fn variables(planets: usize) -> Vec<Variable> {
+/// The variable table of the FMU `variant` (a planet count alone: the
+/// original ports).
+pub fn variables(variant: impl Into<Variant>) -> Vec<Variable> {
+    let Variant { planets, ports } = variant.into();
     let mut vars = Vec::new();
     let defaults = Params::default();
     for (i, spec) in PARAMETERS.iter().enumerate() {
-        if NOT_EXPOSED.contains(&spec.name) || planet_row_beyond(spec.name, planets) {
+        if ports.hidden_parameters().contains(&spec.name) || planet_row_beyond(spec.name, planets) {
             continue;
         }
         let (var_type, min, max, description) = match spec.kind {
@@ -139,7 +315,10 @@ pub fn variables(planets: usize) -> Vec<Variable> {
                 VarType::Real,
                 Some(spec.min),
                 Some(spec.max),
-                spec.description.to_string(),
+                ports
+                    .parameter_description(spec.name)
+                    .unwrap_or(spec.description)
+                    .to_string(),
             ),
             Kind::Integer => (
                 VarType::Integer,
@@ -179,31 +358,28 @@ pub fn variables(planets: usize) -> Vec<Variable> {
             source: Source::Parameter(i),
         });
     }
-    for (k, (name, unit, display, description)) in INPUTS.iter().enumerate() {
-        let start = if k == 0 {
-            defaults.operating_input_torque
-        } else {
-            defaults.operating_input_speed
-        };
-        let idx = Params::index_of(NOT_EXPOSED[1 - k]).expect("operating row");
+    for (k, (name, unit, description)) in ports.inputs().into_iter().enumerate() {
+        let (start, min, max) = input_start_and_range(name);
         vars.push(Variable {
             name: name.to_string(),
             value_reference: 0,
             var_type: VarType::Real,
             role: Role::Input,
             unit,
-            display_unit: *display,
+            display_unit: display_unit(unit),
             description: description.to_string(),
             start: Some(Value::Real(start)),
-            min: Some(PARAMETERS[idx].min),
-            max: Some(PARAMETERS[idx].max),
+            min: Some(min),
+            max: Some(max),
             source: Source::Input(k),
         });
     }
     let outputs = output_specs(planets);
     let count = outputs.len();
     for (k, o) in outputs.into_iter().enumerate() {
-        vars.push(output(o.name, o.unit, o.description, k));
+        if !ports.hidden_outputs().contains(&o.name.as_str()) {
+            vars.push(output(o.name, o.unit, o.description, k));
+        }
     }
     for (k, (name, unit, description)) in INDICATORS.iter().enumerate() {
         vars.push(output(
@@ -216,6 +392,7 @@ pub fn variables(planets: usize) -> Vec<Variable> {
     for k in 0..3 * (planets + 3) {
         vars.push(calculated(
             format!("modal.frequency[{}]", k + 1),
+            "Hz",
             format!("natural frequency {} at rest, ascending", k + 1),
             Source::ModalFrequency(k),
         ));
@@ -223,9 +400,20 @@ pub fn variables(planets: usize) -> Vec<Variable> {
     for (k, (name, description)) in CHARACTERISTIC.iter().enumerate() {
         vars.push(calculated(
             name.to_string(),
+            "Hz",
             format!("{description}, at the initial input speed"),
             Source::Characteristic(k),
         ));
+    }
+    if ports != Ports::Prescribed {
+        for (k, (name, unit, description)) in RIGID_SET.iter().enumerate() {
+            vars.push(calculated(
+                name.to_string(),
+                unit,
+                description.to_string(),
+                Source::RigidSet(k),
+            ));
+        }
     }
     for (vr, v) in vars.iter_mut().enumerate() {
         v.value_reference = vr as u32;
@@ -249,19 +437,46 @@ fn output(name: String, unit: &'static str, description: String, k: usize) -> Va
     }
 }
 
-fn calculated(name: String, description: String, source: Source) -> Variable {
+fn calculated(name: String, unit: &'static str, description: String, source: Source) -> Variable {
     Variable {
         name,
         value_reference: 0,
         var_type: VarType::Real,
         role: Role::CalculatedParameter,
-        unit: "Hz",
+        unit,
         display_unit: None,
         description,
         start: None,
         min: None,
         max: None,
         source,
+    }
+}
+
+/// An input's start value and range, from the operating point's rows of the
+/// parameter table: a torque the input torque's, a load torque the input
+/// torque's times the largest ratio the teeth ranges allow (and the default
+/// set's ratio times its start, the steady load); a speed the input speed's,
+/// the output speed starting at the default set's carrier speed.
+fn input_start_and_range(name: &str) -> (f64, f64, f64) {
+    let row = |n: &str| &PARAMETERS[Params::index_of(n).expect("an operating row")];
+    let (torque, speed) = (row("operating.input_torque"), row("operating.input_speed"));
+    let d = Params::default();
+    let ratio = 1.0 + f64::from(d.ring_teeth) / f64::from(d.sun_teeth);
+    match name {
+        "input_torque" => (d.operating_input_torque, torque.min, torque.max),
+        "load_torque" => {
+            let (zs, zr) = (row("sun.teeth"), row("ring.teeth"));
+            let most = 1.0 + zr.max / zs.min;
+            (
+                ratio * d.operating_input_torque,
+                most * torque.min,
+                most * torque.max,
+            )
+        }
+        "input_speed" => (d.operating_input_speed, speed.min, speed.max),
+        "output_speed" => (d.operating_input_speed / ratio, speed.min, speed.max),
+        _ => unreachable!("the ports' inputs are these four"),
     }
 }
 

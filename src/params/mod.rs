@@ -274,6 +274,12 @@ const fn deg(d: f64) -> f64 {
     d * PI / 180.0
 }
 
+/// Torsional stiffness G π d⁴/(32 L) of a solid steel shaft (G = 79 GPa) of
+/// diameter `d` and length `l` [N·m/rad], for the shafts' defaults.
+const fn shaft_stiffness(d: f64, l: f64) -> f64 {
+    79e9 * PI * d * d * d * d / (32.0 * l)
+}
+
 define_params! {
     // Gear geometry ---------------------------------------------------------
     sun_teeth: u32 = 28, "sun.teeth", "1", [8, 400],
@@ -457,6 +463,19 @@ define_params! {
         "Input torque on the sun";
     operating_gravity: f64 = 9.81, "operating.gravity", "m/s2", [0.0, 100.0],
         "Gravitational acceleration along -y of the housing (the static load of the central members' bearings)";
+    // Shafts (the ports of the TorquePorts and SpeedPorts FMUs) ------------------
+    input_shaft_inertia: f64 = 0.0, "input_shaft.inertia", "kg.m2", [0.0, 1e4],
+        "Inertia of the input shaft, lumped at the sun (added to its inertia; 0: the sun alone; the motor's rotor belongs to the motor)";
+    output_shaft_inertia: f64 = 0.0, "output_shaft.inertia", "kg.m2", [0.0, 1e4],
+        "Inertia of the output shaft, lumped at the carrier (added to its inertia; 0: the carrier alone; the load's belongs to the load)";
+    input_shaft_stiffness: f64 = shaft_stiffness(30e-3, 0.1), "input_shaft.stiffness", "N.m/rad", [1.0, 1e10],
+        "Torsional stiffness of the input shaft between the imposed input speed and the sun (SpeedPorts FMU); default: steel (G = 79 GPa), 30 mm (the sun's bore) by 100 mm, G π d^4/(32 L)";
+    input_shaft_damping: f64 = 1.422, "input_shaft.damping", "N.m.s/rad", [0.0, 1e6],
+        "Torsional damping of the input shaft (SpeedPorts FMU); default: damping ratio 0.05 of the default shaft on the default set's inertia at the sun, 2·0.05·√(k J) with J = 3.219e-3 kg.m2";
+    output_shaft_stiffness: f64 = shaft_stiffness(35e-3, 0.1), "output_shaft.stiffness", "N.m/rad", [1.0, 1e10],
+        "Torsional stiffness of the output shaft between the carrier and the imposed output speed (SpeedPorts FMU); default: steel (G = 79 GPa), 35 mm (the carrier bearing's bore) by 100 mm, G π d^4/(32 L)";
+    output_shaft_damping: f64 = 6.844, "output_shaft.damping", "N.m.s/rad", [0.0, 1e6],
+        "Torsional damping of the output shaft (SpeedPorts FMU); default: damping ratio 0.05 of the default shaft on the default set's inertia at the carrier, 2·0.05·√(k J i²) with i = 99/28";
 }
 
 impl Params {

@@ -5,7 +5,9 @@
 //! ring, from its toothed rim) to the mean of tip and root radius; the
 //! carrier is a disc of face-width thickness reaching the planet pins'
 //! outer edge (the two carrier plates of a real carrier, each half as thick).
-//! A positive parameter value overrides the derived one.
+//! A positive parameter value overrides the derived one. The input and
+//! output shafts' inertias are lumped at the sun and the carrier they turn
+//! with (`input_shaft.inertia`, `output_shaft.inertia`, 0 by default).
 
 use std::f64::consts::PI;
 
@@ -46,8 +48,12 @@ impl Bodies {
         };
         let carrier_radius = g.centre_distance + p.planet_bore_diameter / 2.0;
         let carrier_mass = rho * w * PI * carrier_radius * carrier_radius;
+        let sun = gear_body(&g.sun, p.sun_bore_diameter / 2.0, p.sun_mass, p.sun_inertia);
         Bodies {
-            sun: gear_body(&g.sun, p.sun_bore_diameter / 2.0, p.sun_mass, p.sun_inertia),
+            sun: Body {
+                inertia: sun.inertia + p.input_shaft_inertia,
+                ..sun
+            },
             planet: gear_body(
                 &g.planet,
                 p.planet_bore_diameter / 2.0,
@@ -65,7 +71,7 @@ impl Bodies {
                 inertia: chosen(
                     p.carrier_inertia,
                     carrier_mass * carrier_radius * carrier_radius / 2.0,
-                ),
+                ) + p.output_shaft_inertia,
             },
         }
     }

@@ -366,6 +366,21 @@ impl PlanetarySystem {
         phi
     }
 
+    /// The inertia of the whole rigid set referred to the sun (input) shaft
+    /// [kg·m²]: its kinetic energy in the rigid rotation is ½ J ω_s². With
+    /// the unscaled [`PlanetarySystem::rigid_rotation`] (carrier u = 1, so
+    /// the carrier turns by 1/a and the sun by i/a, i = 1 + z_r/z_s) the
+    /// energy is ½ φᵀMφ per unit amplitude rate: J = φᵀMφ (a/i)². It holds
+    /// every body's polar inertia at its own speed, the planets' mass carried
+    /// round on the pins, and the shaft inertias lumped at sun and carrier.
+    pub fn input_equivalent_inertia(&self) -> f64 {
+        let m = self.mass_diagonal();
+        let phi = self.rigid_rotation();
+        let energy: f64 = phi.iter().zip(m.iter()).map(|(p, m)| p * p * m).sum();
+        let a_over_i = self.radius[0] * self.geometry.carrier_speed(1.0);
+        energy * a_over_i * a_over_i
+    }
+
     /// The stiffness matrix K_b + K̄_m with the mean mesh stiffnesses.
     pub fn stiffness_matrix(&self) -> DMatrix<f64> {
         let n = self.dofs();

@@ -129,9 +129,11 @@ def test_fmu_carries_every_platform(fmu_file):
     assert not [n for n in names if n.startswith("binaries/") and n not in BINARIES.values() and not n.endswith("/")]
 
 
-def test_planet_count_variant_carries_the_same_binaries(fmu_file, tmp_path):
-    out = tmp_path / "PlanetaryGearbox_N4.fmu"
-    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu_build", "--", "--planets", "4", "--out", str(out)], cwd=ROOT, check=True)
+@pytest.mark.parametrize("variant", [["--planets", "4"], ["--ports", "torque"], ["--ports", "speed"]],
+                         ids=["N4", "TorquePorts", "SpeedPorts"])
+def test_planet_count_and_ports_variants_carry_the_same_binaries(fmu_file, tmp_path, variant):
+    out = tmp_path / "variant.fmu"
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu_build", "--", *variant, "--out", str(out)], cwd=ROOT, check=True)
     with zipfile.ZipFile(fmu_file) as a, zipfile.ZipFile(out) as b:
         for name in BINARIES.values():
             assert a.read(name) == b.read(name), name
