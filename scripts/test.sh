@@ -17,5 +17,7 @@ echo "== cargo test"
 cargo test --workspace
 echo "== FMU"
 cargo run --release -q -p fmu_build
+cargo run --release -q -p fmu_build -- --ports torque
+cargo run --release -q -p fmu_build -- --ports speed
 echo "== pytest"
 GEARBOX_BIN="$root/target/release/gearbox" "$python" -m pytest -q tests/python
