@@ -4,8 +4,11 @@
 //! the torque balance of a frictionless set in steady running, and runs
 //! started directly at the operating point a manoeuvre ends at.
 
-use planetary_gearbox::dynamics::{output_specs, record, DynamicModel, RunSpec, Simulation};
+use planetary_gearbox::dynamics::{record, DynamicModel, RunSpec, Simulation};
 use planetary_gearbox::params::{parse_config, Params};
+
+mod support;
+use support::{index, mean};
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 
@@ -20,17 +23,6 @@ fn at(speed_rpm: f64, torque: f64) -> Params {
         speed_rpm * RPM
     ))
     .unwrap()
-}
-
-fn index(p: &Params, name: &str) -> usize {
-    output_specs(p.planet_count as usize)
-        .iter()
-        .position(|s| s.name == name)
-        .unwrap_or_else(|| panic!("no output {name}"))
-}
-
-fn mean(x: &[f64]) -> f64 {
-    x.iter().sum::<f64>() / x.len() as f64
 }
 
 fn rms_about_mean(x: &[f64]) -> f64 {

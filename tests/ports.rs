@@ -7,10 +7,13 @@
 
 use std::f64::consts::PI;
 
-use planetary_gearbox::dynamics::{output_specs, Drive, DynamicModel, Simulation};
+use planetary_gearbox::dynamics::{Drive, DynamicModel, Simulation};
 use planetary_gearbox::gear::PlanetaryGeometry;
 use planetary_gearbox::params::Params;
 use planetary_gearbox::system::Bodies;
+
+mod support;
+use support::{index, mean};
 
 const RPM: f64 = PI / 30.0;
 
@@ -49,17 +52,6 @@ fn inertia_at_sun(p: &Params) -> f64 {
             * carrier
             * carrier
         + n * b.planet.inertia * planet * planet
-}
-
-fn index(p: &Params, name: &str) -> usize {
-    output_specs(p.planet_count as usize)
-        .iter()
-        .position(|s| s.name == name)
-        .unwrap_or_else(|| panic!("no output {name}"))
-}
-
-fn mean(x: &[f64]) -> f64 {
-    x.iter().sum::<f64>() / x.len() as f64
 }
 
 /// The least-squares slope of y over t.
