@@ -1,61 +1,114 @@
-"""Calibrates the defaults the paper does not give on its healthy case.
+"""Calibrates the defaults the paper does not give against all of its figures at once.
 
-The paper reports the healthy gearbox's peak vibration velocities (sun 5.25, planet
-2.83, ring 0.295 mm/s at 30 N·m and 1000 rpm) but not the transmission-error
-amplitude, the damping or the ring's mounting stiffness. This script runs the healthy
-case (`gearbox simulate`) over a grid of those four parameters and ranks the sets by
-the RMS of the log errors of the three peaks. The cracked case is never used: its
-peaks stay predictions.
+The paper gives the gear set's tooth counts (through its mesh frequency), the
+crack, the operating point and its results, but not the module, the bearings'
+clearances, the damping or the supports. The design (module 2 mm, profile shifts
+on planet and ring, a 6000-size planet bearing at the paper's 118.1 Hz ball-pass
+frequency, a ring of ~5 kg) is fixed by geometry (README, "The paper's case");
+this script fits what is left, in two stages, each over a grid of plausible values:
 
-Usage: python examples/calibrate_paper.py --gearbox target/release/gearbox [--top 10]
+1. Modal range (`gearbox modal`): the sun and carrier bearings' diametral
+   clearances (light preloads) against the paper's lowest and highest natural
+   frequencies, 1104 and 23 060 Hz.
+2. Time response (`gearbox paper`, healthy and cracked, sampled at the rate that
+   resolves every mode): the mesh and support damping ratios, within the ranges
+   reported for spur gear meshes (0.03 to 0.17) and rolling bearings with their
+   housing joints (0.01 to 0.1), against the healthy peak velocities (sun 5.25,
+   planet 2.83, ring 0.295 mm/s) and the crack's rise of the sun's and the planet's
+   peaks (+67 %, +40 %).
+
+Each stage ranks its sets by the RMS of the log errors of its figures (every figure
+weighs the same; a factor 2 too high counts as much as a factor 2 too low) and
+prints the residual of every figure for the best set.
+
+Usage: python examples/calibrate_paper.py [--gearbox target/release/gearbox] [--top 5]
 """
 import argparse
 import itertools
 import json
 import math
 import os
+import pathlib
 import subprocess
 import tempfile
 
-PAPER = {"sun.rotating.vy": 5.25, "planet[1].vy": 2.83, "ring.rotating.vy": 0.295}
-GRID = {
-    "mesh.transmission_error": [-3e-6, -2e-6, -1e-6, 0.0, 1e-6, 2e-6, 3e-6],
-    "mesh.damping_ratio": [0.02, 0.05, 0.1, 0.15],
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+MODAL_TARGETS = {"lowest mode [Hz]": 1104.0, "highest mode [Hz]": 23060.0}
+PEAK_TARGETS = {"sun": 5.25, "planet": 2.83, "ring": 0.295}
+RISE_TARGETS = {"sun": 8.77 / 5.25, "planet": 3.95 / 2.83}
+MODAL_GRID = {
+    "sun.bearing.clearance": [-9e-6, -5e-6, -3e-6, -2e-6, -1e-6, 0.0],
+    "carrier.bearing.clearance": [-9e-6, -5e-6, -3e-6, -2e-6, -1e-6, 0.0],
+}
+RESPONSE_GRID = {
+    "mesh.damping_ratio": [0.1, 0.15],
     "bearing.damping_ratio": [0.02, 0.05, 0.1],
-    "ring.bearing_stiffness": [1e9, 1e10, 1e11],
 }
 
 
-def peaks(gearbox, values):
+def gearbox(exe, command, values):
+    """Runs `gearbox <command> --json` over the defaults with `values` set; returns its JSON."""
     cfg = "".join(f"{k} = {v!r}\n" for k, v in values.items())
     with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
         f.write(cfg)
     try:
-        out = subprocess.run([gearbox, "simulate", "--duration", "0.5", "--settle", "0.2", "--json",
-                              "--config", f.name], capture_output=True, text=True, check=True).stdout
+        out = subprocess.run([exe, command, "--json", "--config", f.name], capture_output=True,
+                             text=True, check=True).stdout
     finally:
         os.unlink(f.name)
-    pk = {o["name"]: o["peak"] * 1e3 for o in json.loads(out)["outputs"]}
-    return {k: pk[k] for k in PAPER}
+    return json.loads(out)
 
 
-def score(p):
-    return math.sqrt(sum(math.log(p[k] / PAPER[k]) ** 2 for k in PAPER) / len(PAPER))
+def modal_figures(exe, values):
+    f = [x for x in gearbox(exe, "modal", values)["frequencies_hz"] if x > 1.0]
+    return {"lowest mode [Hz]": f[0], "highest mode [Hz]": f[-1]}
+
+
+def response_figures(exe, values):
+    pk = gearbox(exe, "paper", values)["peak_velocity_mm_s"]
+    h, c = pk["healthy"], pk["cracked"]
+    figures = {f"healthy {k} peak [mm/s]": h[k] for k in PEAK_TARGETS}
+    figures.update({f"cracked/healthy {k} peak": c[k] / h[k] for k in RISE_TARGETS})
+    return figures
+
+
+def response_targets():
+    t = {f"healthy {k} peak [mm/s]": v for k, v in PEAK_TARGETS.items()}
+    t.update({f"cracked/healthy {k} peak": v for k, v in RISE_TARGETS.items()})
+    return t
+
+
+def score(figures, targets):
+    return math.sqrt(sum(math.log(figures[k] / targets[k]) ** 2 for k in targets) / len(targets))
+
+
+def search(label, grid, evaluate, targets, top):
+    rows = []
+    for combo in itertools.product(*grid.values()):
+        values = dict(zip(grid, combo))
+        figures = evaluate(values)
+        rows.append((score(figures, targets), values, figures))
+        print(f"  {label}: rms log error {rows[-1][0]:.3f} for {values}", flush=True)
+    rows.sort(key=lambda r: r[0])
+    print(f"\n{label}: best {top} of {len(rows)} sets")
+    for s, values, _ in rows[:top]:
+        print(f"  rms log error {s:.3f}: {values}")
+    s, values, figures = rows[0]
+    print(f"residuals of the best set ({values}):")
+    for k, target in targets.items():
+        print(f"  {k:<32} paper {target:>10.4g}  model {figures[k]:>10.4g}  {100 * (figures[k] / target - 1):+7.1f} %")
+    return values
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--gearbox", default="target/release/gearbox")
-    ap.add_argument("--top", type=int, default=10)
+    ap.add_argument("--gearbox", default=str(ROOT / "target" / "release" / "gearbox"))
+    ap.add_argument("--top", type=int, default=5)
     args = ap.parse_args()
-    rows = []
-    for combo in itertools.product(*GRID.values()):
-        values = dict(zip(GRID, combo))
-        p = peaks(args.gearbox, values)
-        rows.append((score(p), values, p))
-    rows.sort(key=lambda r: r[0])
-    for s, values, p in rows[: args.top]:
-        print(f"rms log error {s:.3f}: {values} -> " + ", ".join(f"{k} {v:.3f}" for k, v in p.items()))
+    supports = search("modal range", MODAL_GRID, lambda v: modal_figures(args.gearbox, v),
+                      MODAL_TARGETS, args.top)
+    search("time response", RESPONSE_GRID,
+           lambda v: response_figures(args.gearbox, {**supports, **v}), response_targets(), args.top)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,10 @@
 """The paper's case through the FMU: healthy vs cracked sun at 30 N.m, 1000 rpm.
 
 Two instances of the PlanetaryGearbox FMI 2.0 co-simulation FMU are stepped
-by fmpy's low-level FMU2Slave API at fixed communication steps: one healthy
+by fmpy's low-level FMU2Slave API at fixed communication steps (by default the
+inverse of the FMU's `analysis.sample_rate`, which resolves every mode, over the
+settling and recording times of `gearbox paper`, so that both report the same
+peaks): one healthy
 (`crack.gear` = none) and one with the sun's tooth-root crack
 (`crack.gear` = sun, item 2, set with fmi2SetInteger before initialisation;
 the crack size is the FMU's default, q = 1.8 mm at 60 deg). Each runs a
@@ -15,8 +18,10 @@ sun fault side bands N (f_s - f_c) marked. Prints the peak velocities
 next to the paper's numbers.
 
 Usage: python examples/fmu_paper_case.py [--fmu target/fmu/PlanetaryGearbox.fmu] [--out out/]
+       [--report peaks.json]
 """
 import argparse
+import json
 import math
 import pathlib
 import subprocess
@@ -51,7 +56,8 @@ def ensure_fmu(path):
 
 
 def run_case(md, unzipdir, crack_item, torque, speed, settle, duration, step, tolerance):
-    """One instance: returns the recorded times, outputs {name: array} and the calculated frequencies."""
+    """One instance: returns the recorded times, outputs {name: array}, the calculated
+    frequencies and the communication step (`step`, or 1/analysis.sample_rate for None)."""
     vr = {v.name: v.valueReference for v in md.modelVariables}
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
                     instanceName=f"paper_crack{crack_item}")
@@ -61,8 +67,9 @@ def run_case(md, unzipdir, crack_item, torque, speed, settle, duration, step, to
     fmu.setReal([vr["input_torque"], vr["input_speed"]], [torque, speed])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    names = ["frequency.mesh", "frequency.carrier", "frequency.sun_fault"]
+    names = ["frequency.mesh", "frequency.carrier", "frequency.sun_fault", "analysis.sample_rate"]
     freqs = dict(zip(names, fmu.getReal([vr[n] for n in names])))
+    step = step or 1.0 / freqs["analysis.sample_rate"]
     n_settle, n_rec = int(round(settle / step)), int(round(duration / step))
     for k in range(n_settle):
         fmu.doStep(k * step, step)
@@ -75,7 +82,7 @@ def run_case(md, unzipdir, crack_item, torque, speed, settle, duration, step, to
     fmu.terminate()
     fmu.freeInstance()
     t = (n_settle + 1 + np.arange(n_rec)) * step
-    return t, {n: out[:, i] for i, n in enumerate(RECORDED)}, freqs
+    return t, {n: out[:, i] for i, n in enumerate(RECORDED)}, freqs, step
 
 
 def amplitude_spectrum(x, step):
@@ -92,8 +99,10 @@ def main(argv=None):
     ap.add_argument("--torque", type=float, default=30.0, help="input torque [N.m] (default 30)")
     ap.add_argument("--rpm", type=float, default=1000.0, help="input speed [rpm] (default 1000)")
     ap.add_argument("--settle", type=float, default=0.3, help="settling time, not recorded [s] (default 0.3)")
-    ap.add_argument("--duration", type=float, default=0.5, help="recorded time [s] (default 0.5)")
-    ap.add_argument("--step", type=float, default=1e-4, help="communication step [s] (default 1e-4)")
+    ap.add_argument("--duration", type=float, default=2.0, help="recorded time [s] (default 2, as gearbox paper)")
+    ap.add_argument("--step", type=float, default=None,
+                    help="communication step [s] (default: 1/analysis.sample_rate, resolving every mode)")
+    ap.add_argument("--report", type=pathlib.Path, default=None, help="write the peaks [mm/s] as JSON to this file")
     ap.add_argument("--tolerance", type=float, default=None, help="solver tolerance (default: the DefaultExperiment's)")
     args = ap.parse_args(argv)
 
@@ -108,11 +117,12 @@ def main(argv=None):
             t0 = time.perf_counter()
             results[label] = run_case(md, unzipdir, item, args.torque, args.rpm * RPM, args.settle,
                                       args.duration, args.step, tolerance)
+            step = results[label][3]
             print(f"{label}: {args.settle + args.duration:.2f} s simulated in {time.perf_counter() - t0:.1f} s "
-                  f"({int(round((args.settle + args.duration) / args.step))} steps of {args.step:g} s)")
+                  f"({int(round((args.settle + args.duration) / step))} steps of {step:g} s)")
 
-    t, healthy, freqs = results["healthy"]
-    _, cracked, _ = results["cracked sun"]
+    t, healthy, freqs, step = results["healthy"]
+    _, cracked, _, _ = results["cracked sun"]
     fm, fc, fsf = freqs["frequency.mesh"], freqs["frequency.carrier"], freqs["frequency.sun_fault"]
     print(f"mesh frequency {fm:.2f} Hz, carrier {fc:.3f} Hz, sun fault N(f_s - f_c) {fsf:.3f} Hz")
     print(f"{'peak velocity [mm/s]':<22}{'healthy':>10}{'cracked':>10}   paper (healthy / cracked)")
@@ -124,6 +134,8 @@ def main(argv=None):
         print(f"{name:<22}{ph:>10.3f}{pc:>10.3f}   {paper[0]} / {paper[1]}")
     ph, pc = np.max(np.abs(healthy["sensor.acceleration"])), np.max(np.abs(cracked["sensor.acceleration"]))
     print(f"{'sensor.acceleration':<22}{ph:>10.2f}{pc:>10.2f}   [m/s2]")
+    if args.report:
+        args.report.write_text(json.dumps({"step_s": step, "peak_velocity_mm_s": peaks}))
 
     fig, axes = plt.subplots(4, 1, figsize=(10, 12))
     # Two revolutions of the sun relative to the carrier (two passes of the cracked tooth past each planet).
@@ -147,7 +159,7 @@ def main(argv=None):
     ax.set_ylabel("difference [mm/s]")
     ax.grid(alpha=0.3)
     for ax, (label, data) in zip(axes[2:], (("healthy", healthy), ("cracked sun", cracked))):
-        f, a = amplitude_spectrum(data["sun.rotating.vy"], args.step)
+        f, a = amplitude_spectrum(data["sun.rotating.vy"], step)
         band = (f > 0.5 * fm) & (f < 2.5 * fm)
         ax.plot(f[band], 1e3 * a[band], lw=0.8, color="C0" if label == "healthy" else "C1")
         for k in (1, 2):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{cc30b81f-bfaa-d4a9-76f6-90d795f544ca}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{b1868a6c-97a5-cffd-ddf6-f6da103ce1ee}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanetaryGearbox" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -76,17 +76,17 @@
     <ScalarVariable name="planet.count" valueReference="3" description="Number of planets, equally spaced" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3" min="3" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.profile_shift" valueReference="4" description="Profile shift coefficient x of the sun (positive away from the axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="5.859375532e-1" min="-1e0" max="1.5e0"/>
+    <ScalarVariable name="sun.profile_shift" valueReference="4" description="Profile shift coefficient x of the sun (positive away from the axis); default: the set needs x_s + x_p = 0.9859 (z_p = 21 on the z_r − z_s = 43 centre distance) and x_r − x_p = 0.4, placed on planet and ring so that the sun keeps the slender root of a nearly unshifted tooth, where the paper&apos;s 1.8 mm crack costs 13–30 % of the pair stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-1" min="-1e0" max="1.5e0"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.profile_shift" valueReference="5" description="Profile shift coefficient x of the planets (positive away from the axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="4e-1" min="-1e0" max="1.5e0"/>
+    <ScalarVariable name="planet.profile_shift" valueReference="5" description="Profile shift coefficient x of the planets (positive away from the axis); default: 0.9859 − x_s (see sun.profile_shift)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="8.859375532e-1" min="-1e0" max="1.5e0"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.profile_shift" valueReference="6" description="Profile shift coefficient x of the ring (positive away from the axis, i.e. deeper into the rim)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="8e-1" min="-1e0" max="1.5e0"/>
+    <ScalarVariable name="ring.profile_shift" valueReference="6" description="Profile shift coefficient x of the ring (positive away from the axis, i.e. deeper into the rim); default: x_p + 0.4 (see sun.profile_shift)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.2859375532e0" min="-1e0" max="1.5e0"/>
     </ScalarVariable>
-    <ScalarVariable name="gear.module" valueReference="7" description="Normal module of all gears" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="3e-3" min="2e-4" max="5e-2"/>
+    <ScalarVariable name="gear.module" valueReference="7" description="Normal module of all gears (default 2 mm: a 30 N·m bench set, sun 56 mm; the module, with the tooth counts the mesh frequency fixes, sets the tooth the paper&apos;s crack weakens and the ring&apos;s mass, ~5 kg, whose mount is the top mode near the paper&apos;s 23 kHz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2e-3" min="2e-4" max="5e-2"/>
     </ScalarVariable>
     <ScalarVariable name="gear.pressure_angle" valueReference="8" description="Reference (rack) pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="3.490658503988659e-1" min="2.530727415391778e-1" max="5.235987755982988e-1"/>
@@ -112,8 +112,8 @@
     <ScalarVariable name="sun.bore_diameter" valueReference="15" description="Bore (shaft) diameter of the sun: the inner radius of its fillet foundation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3e-2" min="0e0" max="5e0"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bore_diameter" valueReference="16" description="Bore of the planets, the outer diameter of the planet bearing" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="3.5e-2" min="0e0" max="5e0"/>
+    <ScalarVariable name="planet.bore_diameter" valueReference="16" description="Bore of the planets, the outer diameter of the planet bearing (default 26 mm: a 6000-size bearing, leaving a rim of 1.6 tooth heights under the planet&apos;s roots)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.6e-2" min="0e0" max="5e0"/>
     </ScalarVariable>
     <ScalarVariable name="ring.outer_diameter" valueReference="17" description="Outer diameter of the ring gear rim" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.5e-1" min="0e0" max="1e1"/>
@@ -151,11 +151,11 @@
     <ScalarVariable name="mesh.ring_planet_stiffness" valueReference="28" description="Ring–planet mesh stiffness used when mesh.model = constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="6e8" min="1e5" max="1e12"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet_backlash" valueReference="29" description="Normal backlash of each sun–planet mesh along its line of action (default: ISO/TR 10064-2&apos;s j_bn,min = (2/3)(0.06 + 0.0005 a + 0.03 m_n) mm for a = 76.1 mm, m_n = 3 mm); no force inside it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.25e-4" min="0e0" max="1e-3"/>
+    <ScalarVariable name="mesh.sun_planet_backlash" valueReference="29" description="Normal backlash of each sun–planet mesh along its line of action (default: ISO/TR 10064-2&apos;s j_bn,min = (2/3)(0.06 + 0.0005 a + 0.03 m_n) mm for a = 50.76 mm, m_n = 2 mm); no force inside it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="9.7e-5" min="0e0" max="1e-3"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.ring_planet_backlash" valueReference="30" description="Normal backlash of each ring–planet mesh along its line of action (default as the sun–planet mesh&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.25e-4" min="0e0" max="1e-3"/>
+      <Real unit="m" start="9.7e-5" min="0e0" max="1e-3"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.model" valueReference="31" description="Bearing stiffness model: hertz (ball contacts evaluated ball by ball), constant, or linearised (the ball law&apos;s tangent about the operating point&apos;s static equilibrium, ball passes kept: the small-signal model the modal analysis describes, to measure how nonlinear an operating point is) (codes: 1 hertz, 2 constant, 3 linearised)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="3"/>
@@ -184,8 +184,8 @@
     <ScalarVariable name="mesh.damping_ratio" valueReference="39" description="Viscous damping ratio of each mesh: c = 2ζ√(k̄ m_e) with m_e the pair&apos;s equivalent mass along the line of action" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.5e-1" min="0e0" max="1e0"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.damping_ratio" valueReference="40" description="Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2e-2" min="0e0" max="1e0"/>
+    <ScalarVariable name="bearing.damping_ratio" valueReference="40" description="Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m) (default 0.05: bearings with the bolted joint of the ring&apos;s mount, examples/calibrate_paper.py)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="5e-2" min="0e0" max="1e0"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.transmission_error" valueReference="41" description="Signed amplitude of the static transmission error at the mesh frequency (e = A sin 2πφ on every mesh at its position φ; the sign sets its phase against the stiffness variation)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1e-6" min="-1e-3" max="1e-3"/>
@@ -250,17 +250,17 @@
     <ScalarVariable name="sun.bearing.conformity" valueReference="61" description="Groove conformity f = groove radius / ball diameter, both races, sun bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="5.2e-1" min="5.05e-1" max="6e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.bearing.clearance" valueReference="62" description="Diametral (radial internal) clearance of the sun bearing; negative is a preload (default: preloaded, as a shaft bearing carrying little more than its shaft&apos;s weight is mounted)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-9e-6" min="-5e-5" max="2e-4"/>
+    <ScalarVariable name="sun.bearing.clearance" valueReference="62" description="Diametral (radial internal) clearance of the sun bearing; negative is a preload (default: a light preload, as a shaft bearing carrying little more than its shaft&apos;s weight is mounted; with the carrier&apos;s, it puts the lowest mode at the paper&apos;s 1104 Hz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-2e-6" min="-5e-5" max="2e-4"/>
     </ScalarVariable>
     <ScalarVariable name="planet.bearing.balls" valueReference="63" description="Number of balls of each planet bearing" causality="parameter" variability="fixed" initial="exact">
       <Integer start="12" min="3" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.ball_diameter" valueReference="64" description="Ball diameter of the planet bearings" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="5.556e-3" min="5e-4" max="2e-1"/>
+    <ScalarVariable name="planet.bearing.ball_diameter" valueReference="64" description="Ball diameter of the planet bearings (default 11/64 in)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="4.366e-3" min="5e-4" max="2e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.pitch_diameter" valueReference="65" description="Pitch diameter of the planet bearings" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.363e-2" min="2e-3" max="2e0"/>
+    <ScalarVariable name="planet.bearing.pitch_diameter" valueReference="65" description="Pitch diameter of the planet bearings (default: D/d_m = 0.2351, which with 12 balls puts the ball passes over the loaded inner ring at the paper&apos;s 118.1 Hz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.857e-2" min="2e-3" max="2e0"/>
     </ScalarVariable>
     <ScalarVariable name="planet.bearing.contact_angle" valueReference="66" description="Contact angle of the planet bearings" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="7.853981633974483e-1"/>
@@ -286,8 +286,8 @@
     <ScalarVariable name="carrier.bearing.conformity" valueReference="73" description="Groove conformity of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="5.2e-1" min="5.05e-1" max="6e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.bearing.clearance" valueReference="74" description="Diametral clearance of the carrier bearing; negative is a preload (default: preloaded, as the sun bearing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-9e-6" min="-5e-5" max="2e-4"/>
+    <ScalarVariable name="carrier.bearing.clearance" valueReference="74" description="Diametral clearance of the carrier bearing; negative is a preload (default: a light preload, as the sun bearing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1e-6" min="-5e-5" max="2e-4"/>
     </ScalarVariable>
     <ScalarVariable name="operating.gravity" valueReference="75" description="Gravitational acceleration along -y of the housing (the static load of the central members&apos; bearings)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81e0" min="0e0" max="1e2"/>
@@ -691,6 +691,9 @@
     <ScalarVariable name="frequency.planet_bearing" valueReference="208" description="planet bearing ball-pass frequency over its loaded inner ring, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <ScalarVariable name="analysis.sample_rate" valueReference="209" description="sample rate resolving every mode (2.5 times the highest natural frequency, rounded up to a whole kHz): the running indicators sample sensor.acceleration at it, and communication steps of its inverse or shorter resolve the outputs in time (longer ones fold the top modes onto lower frequencies)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -935,6 +938,7 @@
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
+      <Unknown index="210"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

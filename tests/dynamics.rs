@@ -7,15 +7,18 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use planetary_gearbox::analysis::{amplitude_spectrum, peak_near, Window};
 use planetary_gearbox::dynamics::{record, RunSpec, Simulation, Stiffness};
+use planetary_gearbox::gear::GearSetStiffness;
 use planetary_gearbox::params::{parse_config, CrackedGear, Params};
-use planetary_gearbox::system::{planet_offset, Central};
+use planetary_gearbox::system::{planet_offset, response_sample_rate, Central, PlanetarySystem};
 
 /// Constant stiffness, no damping, no excitation (no weight either: turning
 /// with the housing, it would be a time-varying force in the carrier frame); the carrier held by a
 /// torsional spring so the set has no rigid-body mode. The meshes only push:
 /// the runs keep a static torque large against their vibration (`PRELOAD`),
 /// so the drive flanks never leave contact and the system is linear.
-const CONSERVATIVE: &str = "mesh.model = \"constant\"\nbearing.model = \"constant\"\nmesh.damping_ratio = 0\nbearing.damping_ratio = 0\nmesh.transmission_error = 0\ncarrier.torsional_stiffness = 1e6\nsimulation.tolerance = 1e-9\noperating.gravity = 0\n";
+/// Tolerance 1e-10: the integration error, not the physics, sets the drift
+/// the energy test measures (1.3e-7 here, 1.3e-6 at 1e-9).
+const CONSERVATIVE: &str = "mesh.model = \"constant\"\nbearing.model = \"constant\"\nmesh.damping_ratio = 0\nbearing.damping_ratio = 0\nmesh.transmission_error = 0\ncarrier.torsional_stiffness = 1e6\nsimulation.tolerance = 1e-10\noperating.gravity = 0\n";
 
 /// Static input torque of the linear checks [N·m]: 6 µm of mesh deflection,
 /// against at most a third of that of vibration.
@@ -127,13 +130,20 @@ fn harmonic_torque_response_matches_the_modal_solution() {
     }
 }
 
+/// The rate resolving every mode of `p` (the top one folds onto the mesh
+/// harmonics' neighbourhood in 20 kHz samples).
+fn resolving(p: &Params) -> f64 {
+    let gears = GearSetStiffness::new(p).unwrap();
+    response_sample_rate(&PlanetarySystem::new(p, &gears).unwrap()).unwrap()
+}
+
 fn paper_run(p: &Params, duration: f64) -> planetary_gearbox::dynamics::Recording {
     record(
         p,
         &RunSpec {
             settle: 0.2,
             duration,
-            sample_rate: 20_000.0,
+            sample_rate: resolving(p),
             final_speed: p.operating_input_speed,
         },
     )
@@ -168,7 +178,7 @@ fn spectrum_peaks_at_the_mesh_frequency_of_the_kinematics() {
     let p = Params::default();
     let rec = paper_run(&p, 1.0);
     let x = rec.series("sun.rotating.vy").unwrap();
-    let spec = amplitude_spectrum(x, 20_000.0, Window::Hann).unwrap();
+    let spec = amplitude_spectrum(x, resolving(&p), Window::Hann).unwrap();
     // f_m = z_s z_r/(z_s + z_r) f_s, written out: 28·71/99 · 1000/60.
     let fm = 28.0 * 71.0 / 99.0 * 1000.0 / 60.0;
     let (f, a) = peak_near(&spec, fm, 5.0).unwrap();
@@ -201,7 +211,7 @@ fn sun_crack_adds_side_bands_spaced_at_the_planet_count_times_the_relative_sun_f
         .zip(c.series("output_torque").unwrap())
         .map(|(a, b)| b - a)
         .collect();
-    let spec = amplitude_spectrum(&diff, 20_000.0, Window::Hann).unwrap();
+    let spec = amplitude_spectrum(&diff, resolving(&p), Window::Hann).unwrap();
     let fs = 1000.0 / 60.0;
     let fc = fs * 28.0 / 99.0;
     let spacing = 3.0 * (fs - fc);

@@ -27,7 +27,8 @@ use common::*;
 use planetary_gearbox::dynamics::output_specs;
 use planetary_gearbox::fmi::c_api as api;
 use planetary_gearbox::fmi::{guid, variables, INDICATORS};
-use planetary_gearbox::params::{Value, PARAMETERS};
+use planetary_gearbox::gear::{Material, PlanetaryGeometry, Tooth};
+use planetary_gearbox::params::{Params, Value, PARAMETERS};
 
 /// How a driven run ended.
 #[derive(Debug)]
@@ -206,7 +207,8 @@ fn huge_torque_ends_in_discard_or_stays_finite() {
     );
 }
 
-/// A sun crack at 60°: just below the depth limit (3.910e-3 m) initialises and
+/// A sun crack at 60°: just below the depth limit (the sun tooth's root half
+/// thickness over sin 60°: the crack reaches the centre line) initialises and
 /// steps finitely; just above, initialisation fails with a message naming the limit.
 #[test]
 fn crack_at_its_depth_limit() {
@@ -221,8 +223,17 @@ fn crack_at_its_depth_limit() {
         );
         (st, f)
     };
-    // Bisect the limit between two depths either side of 3.910e-3 m.
-    let (mut lo, mut hi) = (3.905e-3, 3.915e-3);
+    let p = Params::default();
+    let material = Material {
+        youngs_modulus: p.gear_youngs_modulus,
+        poisson_ratio: p.gear_poisson_ratio,
+        face_width: p.gear_face_width,
+    };
+    let sun = PlanetaryGeometry::new(&p).unwrap().sun;
+    let limit =
+        Tooth::new(sun, material, p.sun_bore_diameter / 2.0).root_half_thickness() / angle.sin();
+    // Bisect the limit between two depths either side of it.
+    let (mut lo, mut hi) = (limit - 5e-6, limit + 5e-6);
     assert_eq!(try_depth(lo).0, OK);
     assert_eq!(try_depth(hi).0, ERROR);
     while hi - lo > 1e-13 {
@@ -234,7 +245,7 @@ fn crack_at_its_depth_limit() {
         }
     }
     println!("crack depth limit at 60°: {lo:.9e} m");
-    assert!((lo - 3.910e-3).abs() < 1e-6, "limit {lo}");
+    assert!((lo - limit).abs() < 1e-9, "limit {lo} vs {limit}");
 
     // Just below: a valid, very deep crack; outputs and calculated values finite.
     for depth in [lo, lo * (1.0 - 1e-6), 0.999 * lo] {
@@ -254,7 +265,7 @@ fn crack_at_its_depth_limit() {
         assert_ends_safely(&format!("crack depth {depth:.9e} m"), &end);
     }
     // Just above: refused at initialisation, with the reason.
-    for depth in [hi, hi * (1.0 + 1e-9), 3.911e-3] {
+    for depth in [hi, hi * (1.0 + 1e-9), limit + 1e-6] {
         let (st, f) = try_depth(depth);
         assert_eq!(st, ERROR, "depth {depth} was accepted");
         let log = f.env.dump();

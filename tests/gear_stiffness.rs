@@ -338,13 +338,23 @@ fn crack_loss_is_zero_at_zero_depth_and_grows_with_depth() {
 fn crack_through_the_centre_line_is_rejected_with_its_limit() {
     let e = cracked_sun_tooth(5e-3).unwrap_err().to_string();
     assert!(e.contains("crack.depth = 0.005"), "{e}");
+    // The crack reaches the centre line at q = h_c / sin ν; the message
+    // reports the largest whole micrometre below that.
+    let g = PlanetaryGeometry::new(&Params::default()).unwrap();
+    let h_c = Tooth::new(g.sun, material(), 15e-3).root_half_thickness();
+    let centre_line = h_c / 60f64.to_radians().sin();
+    let reported: f64 = e
+        .split("largest depth at this angle is ")
+        .nth(1)
+        .and_then(|s| s.trim_end_matches(" m").parse().ok())
+        .unwrap_or_else(|| panic!("no limit in: {e}"));
     assert!(
-        e.contains("largest depth at this angle is 0.003909 m"),
-        "{e}"
+        reported < centre_line && reported > centre_line - 1e-6,
+        "{reported} vs {centre_line}"
     );
     // The reported depth itself is accepted, the next micrometre not.
-    assert!(cracked_sun_tooth(3.909e-3).is_ok());
-    assert!(cracked_sun_tooth(3.910e-3).is_err());
+    assert!(cracked_sun_tooth(reported).is_ok());
+    assert!(cracked_sun_tooth(reported + 1e-6).is_err());
 }
 
 #[test]

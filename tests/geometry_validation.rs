@@ -27,14 +27,19 @@ fn inconsistent_centre_distance_says_what_would_fit() {
     let msg = error_of("ring.profile_shift = 0.5");
     assert_contains(
         &msg,
-        &[
-            "centre distances disagree",
-            "ring.profile_shift = 0.800000 would fit",
-        ],
+        &["centre distances disagree", "would fit (it is 0.5)"],
     );
-    // The suggestion is right: using it builds.
-    let p = parse_config("ring.profile_shift = 0.800000").unwrap();
+    let suggested: f64 = msg
+        .split("ring.profile_shift = ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no suggestion in: {msg}"));
+    // The suggestion is right: using it builds, and it is the default's shift
+    // (the one that fits with the default sun and planet) to its 6 decimals.
+    let p = parse_config(&format!("ring.profile_shift = {suggested}")).unwrap();
     assert!(PlanetaryGeometry::new(&p).is_ok());
+    assert!((suggested - Params::default().ring_profile_shift).abs() < 1e-6);
 }
 
 #[test]

@@ -10,6 +10,8 @@
 //!   [`peak_near`] / [`find_peak`] (window-aware interpolation between bins).
 //! - Side bands: [`sidebands`] (which of `carrier ± n spacing` stand out),
 //!   [`sideband_energy_ratio`].
+//! - Sampling: [`resolving_sample_rate`] (the rate that resolves content up to a
+//!   frequency, e.g. a model's highest mode, instead of folding it).
 //! - Time-signal statistics: [`rms`], [`peak`], [`crest_factor`], [`kurtosis`].
 //! - Angle domain: [`time_synchronous_average`] (constant speed),
 //!   [`time_synchronous_average_angle`] and [`order_spectrum`] (varying speed).
@@ -45,6 +47,7 @@
 mod condition;
 mod error;
 mod peak;
+mod sampling;
 mod sideband;
 mod spectrum;
 mod stats;
@@ -58,6 +61,7 @@ pub use condition::{
 };
 pub use error::AnalysisError;
 pub use peak::{find_peak, peak_near, Peak};
+pub use sampling::{resolving_sample_rate, SAMPLES_PER_PERIOD};
 pub use sideband::{sideband_energy_ratio, sidebands, Sideband, ROUND_OFF_FLOOR};
 pub use spectrum::{amplitude_spectrum, Spectrum};
 pub use stats::{crest_factor, kurtosis, peak, rms};

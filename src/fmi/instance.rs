@@ -13,7 +13,9 @@ use crate::dynamics::codec::{DecodeError, Decoder, Encoder};
 use crate::dynamics::{output_specs, Simulation, SimulationError};
 use crate::gear::PlanetaryGeometry;
 use crate::params::{Kind, Params, Value, PARAMETERS};
-use crate::system::{modal_analysis, operating_points, Bodies, PlanetarySystem, Support};
+use crate::system::{
+    modal_analysis, operating_points, response_sample_rate, Bodies, PlanetarySystem, Support,
+};
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -94,9 +96,6 @@ const MAX_STEP: f64 = 10.0;
 /// master; a step that needs more ends in fmi2Discard at the time reached.
 const STEP_BUDGET: u64 = 1_000_000;
 
-/// Sample rate of the running indicators [Hz].
-const INDICATOR_RATE: f64 = 20_000.0;
-
 /// Sensor samples of the current carrier revolution and the indicators of the last whole one.
 #[derive(Debug, Clone, PartialEq, Default)]
 struct RevolutionStats {
@@ -136,6 +135,8 @@ struct Derived {
     characteristic: [f64; 5],
     /// Ratio and inertia referred to the input shaft ([`super::RIGID_SET`]).
     rigid_set: [f64; 2],
+    /// The running indicators' sample rate, resolving every mode ([`super::SAMPLE_RATE`]) [Hz].
+    sample_rate: f64,
 }
 
 /// The part of an instance that an FMU state captures.
@@ -457,6 +458,7 @@ impl Instance {
             }
             Source::Characteristic(k) => derived.map_or(0.0, |d| d.characteristic[k]),
             Source::RigidSet(k) => derived.map_or(0.0, |d| d.rigid_set[k]),
+            Source::SampleRate => derived.map_or(0.0, |d| d.sample_rate),
         }
     }
 
@@ -636,6 +638,8 @@ impl Instance {
             }
         }
         let start = self.s.start_time;
+        // Derived with the simulation, at initialisation: both or neither.
+        let rate = self.s.derived.as_ref().map_or(f64::NAN, |d| d.sample_rate);
         let Some(sim) = self.s.sim.as_mut() else {
             return self.error(
                 "fmi2DoStep: no simulation has been built (the FMU left initialisation without one)"
@@ -645,10 +649,10 @@ impl Instance {
         let t_end = now + h - start;
         let ind = &mut self.s.indicators;
         let mut times: Vec<f64> = Vec::new();
-        let mut next = ind.last_sample + 1.0 / INDICATOR_RATE;
+        let mut next = ind.last_sample + 1.0 / rate;
         while next < t_end {
             times.push(next);
-            next += 1.0 / INDICATOR_RATE;
+            next += 1.0 / rate;
         }
         times.push(t_end);
         let (sensor, outputs) = (self.sensor_output, &mut self.s.outputs);
@@ -1025,7 +1029,9 @@ fn derive(p: &Params, gears: &crate::gear::GearSetStiffness) -> Result<Derived, 
         .into_iter()
         .find(|op| op.support == Support::Planet)
         .map_or(0.0, |op| op.varying_compliance_frequency_hz());
+    let sample_rate = response_sample_rate(&sys).map_err(|e| e.to_string())?;
     Ok(Derived {
+        sample_rate,
         modal,
         characteristic: [g.mesh_frequency_hz(ws), fc, n * (fs - fc), n * fc, bearing],
         rigid_set: [1.0 / g.carrier_speed(1.0), sys.input_equivalent_inertia()],

@@ -224,6 +224,8 @@ pub enum Source {
     Characteristic(usize),
     /// Rigid-set quantity k of [`RIGID_SET`].
     RigidSet(usize),
+    /// [`SAMPLE_RATE`].
+    SampleRate,
 }
 
 /// One scalar variable.
@@ -282,6 +284,12 @@ pub const CHARACTERISTIC: [(&str, &str); 5] = [
         "planet bearing ball-pass frequency over its loaded inner ring",
     ),
 ];
+
+/// The sample rate that resolves every mode: name and description.
+pub const SAMPLE_RATE: (&str, &str) = (
+    "analysis.sample_rate",
+    "sample rate resolving every mode (2.5 times the highest natural frequency, rounded up to a whole kHz): the running indicators sample sensor.acceleration at it, and communication steps of its inverse or shorter resolve the outputs in time (longer ones fold the top modes onto lower frequencies)",
+);
 
 /// Calculated parameters of the rigid set: name, unit, description.
 pub const RIGID_SET: [(&str, &str, &str); 2] = [
@@ -405,6 +413,12 @@ pub fn variables(variant: impl Into<Variant>) -> Vec<Variable> {
             Source::Characteristic(k),
         ));
     }
+    vars.push(calculated(
+        SAMPLE_RATE.0.to_string(),
+        "Hz",
+        SAMPLE_RATE.1.to_string(),
+        Source::SampleRate,
+    ));
     if ports != Ports::Prescribed {
         for (k, (name, unit, description)) in RIGID_SET.iter().enumerate() {
             vars.push(calculated(

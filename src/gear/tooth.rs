@@ -251,7 +251,8 @@ impl Tooth {
                 height,
             });
         }
-        self.crack = Some(crack);
+        // A crack of no depth is no crack: the healthy tooth, bit for bit.
+        self.crack = (crack.depth > 0.0).then_some(crack);
         Ok(self)
     }
 

@@ -290,14 +290,14 @@ define_params! {
         "Number of teeth of the ring gear (internal)";
     planet_count: u32 = 3, "planet.count", "1", [1, 12],
         "Number of planets, equally spaced";
-    sun_profile_shift: f64 = 0.585_937_553_2, "sun.profile_shift", "1", [-1.0, 1.5],
-        "Profile shift coefficient x of the sun (positive away from the axis)";
-    planet_profile_shift: f64 = 0.4, "planet.profile_shift", "1", [-1.0, 1.5],
-        "Profile shift coefficient x of the planets (positive away from the axis)";
-    ring_profile_shift: f64 = 0.8, "ring.profile_shift", "1", [-1.0, 1.5],
-        "Profile shift coefficient x of the ring (positive away from the axis, i.e. deeper into the rim)";
-    gear_module: f64 = 3.0e-3, "gear.module", "m", [0.2e-3, 50e-3],
-        "Normal module of all gears";
+    sun_profile_shift: f64 = 0.1, "sun.profile_shift", "1", [-1.0, 1.5],
+        "Profile shift coefficient x of the sun (positive away from the axis); default: the set needs x_s + x_p = 0.9859 (z_p = 21 on the z_r − z_s = 43 centre distance) and x_r − x_p = 0.4, placed on planet and ring so that the sun keeps the slender root of a nearly unshifted tooth, where the paper's 1.8 mm crack costs 13–30 % of the pair stiffness";
+    planet_profile_shift: f64 = 0.885_937_553_2, "planet.profile_shift", "1", [-1.0, 1.5],
+        "Profile shift coefficient x of the planets (positive away from the axis); default: 0.9859 − x_s (see sun.profile_shift)";
+    ring_profile_shift: f64 = 1.285_937_553_2, "ring.profile_shift", "1", [-1.0, 1.5],
+        "Profile shift coefficient x of the ring (positive away from the axis, i.e. deeper into the rim); default: x_p + 0.4 (see sun.profile_shift)";
+    gear_module: f64 = 2.0e-3, "gear.module", "m", [0.2e-3, 50e-3],
+        "Normal module of all gears (default 2 mm: a 30 N·m bench set, sun 56 mm; the module, with the tooth counts the mesh frequency fixes, sets the tooth the paper's crack weakens and the ring's mass, ~5 kg, whose mount is the top mode near the paper's 23 kHz)";
     gear_pressure_angle: f64 = deg(20.0), "gear.pressure_angle", "rad", [deg(14.5), deg(30.0)],
         "Reference (rack) pressure angle";
     gear_face_width: f64 = 20e-3, "gear.face_width", "m", [1e-3, 1.0],
@@ -314,8 +314,8 @@ define_params! {
         "Density of the gear material";
     sun_bore_diameter: f64 = 30e-3, "sun.bore_diameter", "m", [0.0, 5.0],
         "Bore (shaft) diameter of the sun: the inner radius of its fillet foundation";
-    planet_bore_diameter: f64 = 35e-3, "planet.bore_diameter", "m", [0.0, 5.0],
-        "Bore of the planets, the outer diameter of the planet bearing";
+    planet_bore_diameter: f64 = 26e-3, "planet.bore_diameter", "m", [0.0, 5.0],
+        "Bore of the planets, the outer diameter of the planet bearing (default 26 mm: a 6000-size bearing, leaving a rim of 1.6 tooth heights under the planet's roots)";
     ring_outer_diameter: f64 = 250e-3, "ring.outer_diameter", "m", [0.0, 10.0],
         "Outer diameter of the ring gear rim";
     // Lumped bodies (0 = derive from the geometry) ---------------------------
@@ -342,9 +342,9 @@ define_params! {
         "Sun–planet mesh stiffness used when mesh.model = constant";
     mesh_ring_planet_stiffness: f64 = 6.0e8, "mesh.ring_planet_stiffness", "N/m", [1e5, 1e12],
         "Ring–planet mesh stiffness used when mesh.model = constant";
-    mesh_sun_planet_backlash: f64 = 125e-6, "mesh.sun_planet_backlash", "m", [0.0, 1e-3],
-        "Normal backlash of each sun–planet mesh along its line of action (default: ISO/TR 10064-2's j_bn,min = (2/3)(0.06 + 0.0005 a + 0.03 m_n) mm for a = 76.1 mm, m_n = 3 mm); no force inside it";
-    mesh_ring_planet_backlash: f64 = 125e-6, "mesh.ring_planet_backlash", "m", [0.0, 1e-3],
+    mesh_sun_planet_backlash: f64 = 97e-6, "mesh.sun_planet_backlash", "m", [0.0, 1e-3],
+        "Normal backlash of each sun–planet mesh along its line of action (default: ISO/TR 10064-2's j_bn,min = (2/3)(0.06 + 0.0005 a + 0.03 m_n) mm for a = 50.76 mm, m_n = 2 mm); no force inside it";
+    mesh_ring_planet_backlash: f64 = 97e-6, "mesh.ring_planet_backlash", "m", [0.0, 1e-3],
         "Normal backlash of each ring–planet mesh along its line of action (default as the sun–planet mesh's)";
     bearing_model: BearingModel = BearingModel::Hertz, "bearing.model", "1", [0, 0],
         "Bearing stiffness model: hertz (ball contacts evaluated ball by ball), constant, or linearised (the ball law's tangent about the operating point's static equilibrium, ball passes kept: the small-signal model the modal analysis describes, to measure how nonlinear an operating point is)";
@@ -365,8 +365,8 @@ define_params! {
     // Damping and excitation ----------------------------------------------------
     mesh_damping_ratio: f64 = 0.15, "mesh.damping_ratio", "1", [0.0, 1.0],
         "Viscous damping ratio of each mesh: c = 2ζ√(k̄ m_e) with m_e the pair's equivalent mass along the line of action";
-    bearing_damping_ratio: f64 = 0.02, "bearing.damping_ratio", "1", [0.0, 1.0],
-        "Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m)";
+    bearing_damping_ratio: f64 = 0.05, "bearing.damping_ratio", "1", [0.0, 1.0],
+        "Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m) (default 0.05: bearings with the bolted joint of the ring's mount, examples/calibrate_paper.py)";
     mesh_transmission_error: f64 = 1.0e-6, "mesh.transmission_error", "m", [-1e-3, 1e-3],
         "Signed amplitude of the static transmission error at the mesh frequency (e = A sin 2πφ on every mesh at its position φ; the sign sets its phase against the stiffness variation)";
     sensor_angle: f64 = deg(90.0), "sensor.angle", "rad", [0.0, 2.0 * PI],
@@ -430,14 +430,14 @@ define_params! {
         "Contact angle of the sun bearing";
     sun_bearing_conformity: f64 = 0.52, "sun.bearing.conformity", "1", [0.505, 0.6],
         "Groove conformity f = groove radius / ball diameter, both races, sun bearing";
-    sun_bearing_clearance: f64 = -9e-6, "sun.bearing.clearance", "m", [-50e-6, 200e-6],
-        "Diametral (radial internal) clearance of the sun bearing; negative is a preload (default: preloaded, as a shaft bearing carrying little more than its shaft's weight is mounted)";
+    sun_bearing_clearance: f64 = -2e-6, "sun.bearing.clearance", "m", [-50e-6, 200e-6],
+        "Diametral (radial internal) clearance of the sun bearing; negative is a preload (default: a light preload, as a shaft bearing carrying little more than its shaft's weight is mounted; with the carrier's, it puts the lowest mode at the paper's 1104 Hz)";
     planet_bearing_balls: u32 = 12, "planet.bearing.balls", "1", [3, 100],
         "Number of balls of each planet bearing";
-    planet_bearing_ball_diameter: f64 = 5.556e-3, "planet.bearing.ball_diameter", "m", [0.5e-3, 0.2],
-        "Ball diameter of the planet bearings";
-    planet_bearing_pitch_diameter: f64 = 23.63e-3, "planet.bearing.pitch_diameter", "m", [2e-3, 2.0],
-        "Pitch diameter of the planet bearings";
+    planet_bearing_ball_diameter: f64 = 4.366e-3, "planet.bearing.ball_diameter", "m", [0.5e-3, 0.2],
+        "Ball diameter of the planet bearings (default 11/64 in)";
+    planet_bearing_pitch_diameter: f64 = 18.57e-3, "planet.bearing.pitch_diameter", "m", [2e-3, 2.0],
+        "Pitch diameter of the planet bearings (default: D/d_m = 0.2351, which with 12 balls puts the ball passes over the loaded inner ring at the paper's 118.1 Hz)";
     planet_bearing_contact_angle: f64 = 0.0, "planet.bearing.contact_angle", "rad", [0.0, deg(45.0)],
         "Contact angle of the planet bearings";
     planet_bearing_conformity: f64 = 0.52, "planet.bearing.conformity", "1", [0.505, 0.6],
@@ -454,8 +454,8 @@ define_params! {
         "Contact angle of the carrier bearing";
     carrier_bearing_conformity: f64 = 0.52, "carrier.bearing.conformity", "1", [0.505, 0.6],
         "Groove conformity of the carrier bearing";
-    carrier_bearing_clearance: f64 = -9e-6, "carrier.bearing.clearance", "m", [-50e-6, 200e-6],
-        "Diametral clearance of the carrier bearing; negative is a preload (default: preloaded, as the sun bearing)";
+    carrier_bearing_clearance: f64 = -1e-6, "carrier.bearing.clearance", "m", [-50e-6, 200e-6],
+        "Diametral clearance of the carrier bearing; negative is a preload (default: a light preload, as the sun bearing)";
     // Operating point -----------------------------------------------------------
     operating_input_speed: f64 = 1000.0 * 2.0 * PI / 60.0, "operating.input_speed", "rad/s", [-2000.0, 2000.0],
         "Sun (input) speed, either sign; the ring is fixed";
@@ -470,11 +470,11 @@ define_params! {
         "Inertia of the output shaft, lumped at the carrier (added to its inertia; 0: the carrier alone; the load's belongs to the load)";
     input_shaft_stiffness: f64 = shaft_stiffness(30e-3, 0.1), "input_shaft.stiffness", "N.m/rad", [1.0, 1e10],
         "Torsional stiffness of the input shaft between the imposed input speed and the sun (SpeedPorts FMU); default: steel (G = 79 GPa), 30 mm (the sun's bore) by 100 mm, G π d^4/(32 L)";
-    input_shaft_damping: f64 = 1.422, "input_shaft.damping", "N.m.s/rad", [0.0, 1e6],
-        "Torsional damping of the input shaft (SpeedPorts FMU); default: damping ratio 0.05 of the default shaft on the default set's inertia at the sun, 2·0.05·√(k J) with J = 3.219e-3 kg.m2";
+    input_shaft_damping: f64 = 0.636, "input_shaft.damping", "N.m.s/rad", [0.0, 1e6],
+        "Torsional damping of the input shaft (SpeedPorts FMU); default: damping ratio 0.05 of the default shaft on the default set's inertia at the sun, 2·0.05·√(k J) with J = 6.439e-4 kg.m2";
     output_shaft_stiffness: f64 = shaft_stiffness(35e-3, 0.1), "output_shaft.stiffness", "N.m/rad", [1.0, 1e10],
         "Torsional stiffness of the output shaft between the carrier and the imposed output speed (SpeedPorts FMU); default: steel (G = 79 GPa), 35 mm (the carrier bearing's bore) by 100 mm, G π d^4/(32 L)";
-    output_shaft_damping: f64 = 6.844, "output_shaft.damping", "N.m.s/rad", [0.0, 1e6],
+    output_shaft_damping: f64 = 3.061, "output_shaft.damping", "N.m.s/rad", [0.0, 1e6],
         "Torsional damping of the output shaft (SpeedPorts FMU); default: damping ratio 0.05 of the default shaft on the default set's inertia at the carrier, 2·0.05·√(k J i²) with i = 99/28";
 }
 

@@ -7,8 +7,8 @@ mod supports;
 
 pub use bodies::{Bodies, Body};
 pub use modal::{
-    campbell, gyroscopic_frequencies, modal_analysis, Campbell, Crossing, Family, KineticEnergy,
-    ModalAnalysis, Mode, StrainEnergy,
+    campbell, gyroscopic_frequencies, modal_analysis, response_sample_rate, Campbell, Crossing,
+    Family, KineticEnergy, ModalAnalysis, Mode, StrainEnergy,
 };
 pub use model::{
     planet_angles, planet_offset, Central, CentralSupport, Deflection, MeshPhasing, PlanetSprings,

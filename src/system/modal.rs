@@ -15,6 +15,8 @@ use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
+use crate::analysis::{resolving_sample_rate, AnalysisError};
+
 use super::model::{planet_offset, Central, PlanetarySystem, DOF_PER_BODY};
 
 /// The family of a vibration mode of an equally spaced planetary set.
@@ -88,6 +90,20 @@ pub struct ModalAnalysis {
 /// Relative tolerance (of the largest ω²) within which eigenvalues count as
 /// repeated, zero, or a shape component as absent.
 const TOLERANCE: f64 = 1e-9;
+
+/// The sample rate [Hz] that resolves this system's response in time:
+/// [`crate::analysis::resolving_sample_rate`] of its highest natural frequency
+/// ([`modal_analysis`]), whose content the stiffness jumps of the meshes excite.
+/// One rule for every recording (CLI, FMU indicators, tests), so that the same
+/// parameter set is sampled at the same rate everywhere.
+pub fn response_sample_rate(sys: &PlanetarySystem) -> Result<f64, AnalysisError> {
+    let highest = modal_analysis(sys)
+        .frequencies_hz
+        .last()
+        .copied()
+        .unwrap_or(0.0);
+    resolving_sample_rate(highest)
+}
 
 /// Modal analysis at zero carrier speed with the mean stiffnesses.
 pub fn modal_analysis(sys: &PlanetarySystem) -> ModalAnalysis {

@@ -891,3 +891,32 @@ def test_do_step_tolerates_drift_and_reaches_stop_time(model):
     g.fmu.terminate()
     assert g.fmu.getBooleanStatus(3)  # fmi2Terminated
     g.free()
+
+
+# ---------------------------------------------------------------------------
+# The paper's case: the FMU example against the CLI
+
+
+def test_fmu_example_gives_the_cli_peaks(run_json, tmp_path):
+    """examples/fmu_paper_case.py (communication step 1/analysis.sample_rate by
+    default) and `gearbox simulate` (the same resolving rate by default) sample one
+    trajectory at the same times: the healthy and cracked peaks agree to the
+    solver's tolerance, and both use the rate that resolves the top mode."""
+    settle, duration = 0.05, 0.06
+    report = tmp_path / "peaks.json"
+    subprocess.run([sys.executable, str(ROOT / "examples" / "fmu_paper_case.py"), "--fmu", str(FMU_PATH),
+                    "--out", str(tmp_path), "--settle", str(settle), "--duration", str(duration),
+                    "--report", str(report)], check=True, capture_output=True, text=True)
+    fmu = json.loads(report.read_text())
+    for k, crack in enumerate(("none", "sun")):
+        cli = run_json("simulate", "--settle", str(settle), "--duration", str(duration),
+                       config=f'crack.gear = "{crack}"\n')
+        assert abs(cli["sample_rate_hz"] * fmu["step_s"] - 1.0) < 1e-12
+        assert cli["sample_rate_hz"] > 2.0 * cli_highest_mode(run_json)
+        peaks = {o["name"]: o["peak"] * 1e3 for o in cli["outputs"]}
+        for name, pair in fmu["peak_velocity_mm_s"].items():
+            assert abs(pair[k] / peaks[name] - 1.0) < 1e-3, (crack, name, pair[k], peaks[name])
+
+
+def cli_highest_mode(run_json):
+    return max(run_json("modal")["frequencies_hz"])

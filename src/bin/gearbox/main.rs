@@ -87,9 +87,10 @@ enum Command {
         /// Settling time before recording [s].
         #[arg(long, default_value_t = 0.2)]
         settle: f64,
-        /// Output sample rate [Hz].
-        #[arg(long, default_value_t = 20000.0)]
-        sample_rate: f64,
+        /// Output sample rate [Hz] [default: the rate resolving the model's highest
+        /// natural frequency, 2.5 times it rounded up to a whole kHz].
+        #[arg(long)]
+        sample_rate: Option<f64>,
         /// Ramp the input speed linearly to this value [rpm] over the recording (run-up).
         #[arg(long, value_name = "RPM")]
         ramp_to: Option<f64>,

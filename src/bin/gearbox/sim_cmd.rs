@@ -10,9 +10,11 @@ use planetary_gearbox::analysis::{
     Spectrum, Window,
 };
 use planetary_gearbox::dynamics::{record, DynamicModel, Recording, RunSpec};
-use planetary_gearbox::gear::PlanetaryGeometry;
+use planetary_gearbox::gear::{GearSetStiffness, PlanetaryGeometry};
 use planetary_gearbox::params::{CrackedGear, Params};
-use planetary_gearbox::system::{operating_points, Bodies, Support};
+use planetary_gearbox::system::{
+    operating_points, response_sample_rate, Bodies, PlanetarySystem, Support,
+};
 use serde_json::{json, Value};
 
 /// The velocities compared with the paper: carrier-frame y of sun and ring
@@ -67,7 +69,8 @@ fn peak_abs(x: &[f64]) -> f64 {
 pub struct SimulateArgs<'a> {
     pub duration: f64,
     pub settle: f64,
-    pub sample_rate: f64,
+    /// `None`: [`resolving_rate`].
+    pub sample_rate: Option<f64>,
     pub ramp_to_rpm: Option<f64>,
     pub csv: Option<&'a Path>,
     pub json: bool,
@@ -77,13 +80,17 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
     let final_speed = a
         .ramp_to_rpm
         .map_or(p.operating_input_speed, |rpm| rpm * 2.0 * PI / 60.0);
+    let sample_rate = match a.sample_rate {
+        Some(rate) => rate,
+        None => resolving_rate(p)?,
+    };
     let start = Instant::now();
     let rec = record(
         p,
         &RunSpec {
             settle: a.settle,
             duration: a.duration,
-            sample_rate: a.sample_rate,
+            sample_rate,
             final_speed,
         },
     )
@@ -100,7 +107,7 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
         .map(|(n, s)| json!({"name": n, "peak": peak_abs(s), "rms": rms(s)}))
         .collect();
     let mut out = json!({
-        "duration_s": a.duration, "settle_s": a.settle, "sample_rate_hz": a.sample_rate,
+        "duration_s": a.duration, "settle_s": a.settle, "sample_rate_hz": sample_rate,
         "final_speed_rad_s": final_speed, "steps": rec.stats[0], "rejected_steps": rec.stats[1],
         "rhs_evaluations": rec.stats[2], "wall_time_s": wall,
         "real_time_factor": (a.settle + a.duration) / wall, "outputs": stats,
@@ -244,15 +251,23 @@ fn families(f: &Frequencies) -> [SidebandFamily; 6] {
 /// the slowest decay, recording 9 carrier revolutions at 1000 rpm.
 const PAPER_SETTLE: f64 = 0.3;
 const PAPER_RECORD: f64 = 2.0;
-const PAPER_SAMPLE_RATE: f64 = 20_000.0;
 
-fn run_case(p: &Params, f: &Frequencies) -> Result<Case, String> {
+/// The sample rate [Hz] that resolves every mode of the parameter set
+/// ([`response_sample_rate`]): its peaks, spectra and indicators then
+/// describe the vibration, not an aliased copy of its top mode.
+pub fn resolving_rate(p: &Params) -> Result<f64, String> {
+    let gears = GearSetStiffness::new(p).map_err(err)?;
+    let sys = PlanetarySystem::new(p, &gears).map_err(err)?;
+    response_sample_rate(&sys).map_err(err)
+}
+
+fn run_case(p: &Params, f: &Frequencies, sample_rate: f64) -> Result<Case, String> {
     let rec = record(
         p,
         &RunSpec {
             settle: PAPER_SETTLE,
             duration: PAPER_RECORD,
-            sample_rate: PAPER_SAMPLE_RATE,
+            sample_rate,
             final_speed: p.operating_input_speed,
         },
     )
@@ -262,10 +277,9 @@ fn run_case(p: &Params, f: &Frequencies) -> Result<Case, String> {
         peaks[k] = peak_abs(rec.series(name).ok_or("missing output")?) * 1e3;
     }
     let sun = rec.series(COMPARED[0].1).ok_or("missing output")?;
-    let spectrum = amplitude_spectrum(sun, PAPER_SAMPLE_RATE, Window::Hann).map_err(err)?;
+    let spectrum = amplitude_spectrum(sun, sample_rate, Window::Hann).map_err(err)?;
     let sensor = rec.series("sensor.acceleration").ok_or("missing output")?;
-    let sensor_spectrum =
-        amplitude_spectrum(sensor, PAPER_SAMPLE_RATE, Window::Hann).map_err(err)?;
+    let sensor_spectrum = amplitude_spectrum(sensor, sample_rate, Window::Hann).map_err(err)?;
     let mesh_amplitude = peak_near(&spectrum, f.mesh, 2.0).map_or(0.0, |(_, a)| a);
     let band = |spec: &Spectrum, spacing: f64| -> Value {
         sidebands(spec, f.mesh, spacing, SIDEBAND_ORDERS, 3.0)
@@ -287,7 +301,7 @@ fn run_case(p: &Params, f: &Frequencies) -> Result<Case, String> {
         "sensor_acceleration": group(&sensor_spectrum, true),
     });
     let g = PlanetaryGeometry::new(p).map_err(err)?;
-    let ind = indicators(sensor, PAPER_SAMPLE_RATE, f.carrier, g.ring.teeth, 1).map_err(err)?;
+    let ind = indicators(sensor, sample_rate, f.carrier, g.ring.teeth, 1).map_err(err)?;
     Ok(Case {
         ser: sideband_energy_ratio(&spectrum, f.mesh, f.sun_fault, 1),
         indicators: json!({"signal": "sensor.acceleration", "tsa": "carrier revolutions",
@@ -321,9 +335,12 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
         ..p.clone()
     };
     let f = frequencies(p)?;
+    // One rate for both cases, the healthy set's (the crack moves the mean
+    // mesh stiffness, hence the top mode, by far less than the rounding).
+    let sample_rate = resolving_rate(&healthy)?;
     let start = Instant::now();
-    let h = run_case(&healthy, &f)?;
-    let c = run_case(&cracked, &f)?;
+    let h = run_case(&healthy, &f, sample_rate)?;
+    let c = run_case(&cracked, &f, sample_rate)?;
     let wall = start.elapsed().as_secs_f64();
     // The start notes of both cases, each once: a note on the operating
     // point (e.g. at zero torque) comes from both.
@@ -338,6 +355,7 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
     let measured_mesh = peak_near(&h.spectrum, f.mesh, 2.0).map_or(f.mesh, |(fr, _)| fr);
     let report = json!({
         "mesh_frequency_hz": f.mesh,
+        "sample_rate_hz": sample_rate,
         "mesh_frequency_measured_hz": measured_mesh,
         "bearing_frequency_hz": f.bearing,
         "characteristic_frequencies_hz": {"mesh": f.mesh, "sun_shaft": f.sun, "carrier": f.carrier,
@@ -359,10 +377,10 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
     if json_out {
         return Ok(format!("{report}\n"));
     }
-    Ok(paper_table(&f, measured_mesh, &h, &c, wall))
+    Ok(paper_table(&f, measured_mesh, [&h, &c], sample_rate, wall))
 }
 
-fn paper_table(f: &Frequencies, measured: f64, h: &Case, c: &Case, wall: f64) -> String {
+fn paper_table(f: &Frequencies, measured: f64, [h, c]: [&Case; 2], rate: f64, wall: f64) -> String {
     let mut s = String::from("quantity                         paper      model (healthy)   model (cracked)   paper (cracked)\n");
     let _ = writeln!(
         s,
@@ -395,7 +413,7 @@ fn paper_table(f: &Frequencies, measured: f64, h: &Case, c: &Case, wall: f64) ->
     }
     let _ = writeln!(
         s,
-        "(velocities: {}; both cases in {wall:.2} s)",
+        "(velocities: {}; sampled at {rate} Hz, resolving the highest mode; both cases in {wall:.2} s)",
         COMPARED.map(|c| c.1).join(", ")
     );
     s
