@@ -780,21 +780,26 @@ impl DynamicModel {
         })
     }
 
-    /// Replaces every ball law by its tangent about the operating point's
-    /// static equilibrium (`bearing.model = linearised`, see
+    /// Replaces every ball law by its tangent along the operating point's
+    /// varying-compliance path (`bearing.model = linearised`, see
     /// [`super::bearings`]) at the relative rate `rate` and input torque
-    /// `input_torque`, with the mean mesh stiffnesses and no transmission
-    /// error: the equilibrium the vibration oscillates about, the same at any
-    /// instant of the mesh cycle (a snapshot of the instantaneous stiffness
-    /// and transmission error would give each planet a different point and
-    /// break the planets' cyclic symmetry, adding mesh harmonics the
-    /// nonlinear model does not have).
+    /// `input_torque`: the static equilibrium with the mean mesh stiffnesses
+    /// and no transmission error gives each bearing its load, the same at
+    /// any instant of the mesh cycle (a snapshot of the instantaneous
+    /// stiffness and transmission error would give each planet a different
+    /// point and break the planets' cyclic symmetry, adding mesh harmonics
+    /// the nonlinear model does not have), and the bearing's static
+    /// displacement under that load at every cage angle is the reference.
+    /// The loads are the supports' reactions to the mesh forces, weights and
+    /// centrifugal forces, which the bearings' compliance does not change, so
+    /// the path is the system's own quasi-static motion under the ball
+    /// passes.
     ///
-    /// The sun and carrier bearings are linearised about their housing-frame
-    /// displacement under the weights, which stays put as the carrier turns.
-    /// The planets' bearings are linearised about their deflection without the
-    /// weights: in the carrier frame the weights turn, and move each planet's
-    /// deflection once per carrier revolution about that one.
+    /// The sun and carrier bearings carry their housing-frame load under the
+    /// weights, which stays put as the carrier turns. The planets' bearings
+    /// carry their load without the weights: in the carrier frame the weights
+    /// turn, and move each planet's load once per carrier revolution about
+    /// that one.
     pub fn linearise_bearings(&mut self, rate: f64, input_torque: f64) -> Result<(), ModelError> {
         let weighed = self.static_equilibrium(rate, input_torque, Stiffness::Mean)?;
         let weightless = DynamicModel {
@@ -802,16 +807,32 @@ impl DynamicModel {
             ..self.clone()
         }
         .static_equilibrium(rate, input_torque, Stiffness::Mean)?;
+        // The static solve's kinematics; its carrier angle is 0, so the
+        // carrier frame is the housing's.
+        let kin = Kinematics {
+            angle: 0.0,
+            rate,
+            acceleration: 0.0,
+        };
+        let fail = |e: crate::bearing::BearingError| {
+            invalid(format!("the linearised bearings' reference path: {e}"))
+        };
         for (law, planet) in self.planet_bearings.iter_mut().zip(&self.system.planets) {
-            *law = law.linearised([
-                planet.bearing_radial.of(&weightless),
-                planet.bearing_tangential.of(&weightless),
-            ]);
+            *law = law
+                .linearised(
+                    &kin,
+                    [
+                        planet.bearing_radial.of(&weightless),
+                        planet.bearing_tangential.of(&weightless),
+                    ],
+                )
+                .map_err(fail)?;
         }
-        // The static solve's carrier angle is 0: the carrier frame is the housing's.
         for (law, central) in self.central_support.iter_mut().zip(Central::ALL) {
             let i = central.offset();
-            *law = law.linearised([weighed[i], weighed[i + 1]]);
+            *law = law
+                .linearised(&kin, [weighed[i], weighed[i + 1]])
+                .map_err(fail)?;
         }
         Ok(())
     }
