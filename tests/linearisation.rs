@@ -444,11 +444,17 @@ fn a_saved_linearised_run_continues_bit_identically_in_a_fresh_simulation() {
     assert_eq!(original.current_outputs(), restored.current_outputs());
 }
 
-/// The transmission-error amplitudes of the small-signal check [m]: the
-/// planet bearings' load swings by ±0.21 % and ±0.73 % (nonlinear model;
-/// ±9 % at 1 µm; the ball passes alone, without transmission error, swing it
-/// by ±0.04 %, ±0.11 % in the linearised model).
-const SMALL_TE: [f64; 2] = [0.02e-6, 0.08e-6];
+/// The transmission-error amplitude of the small-signal check [m]: the
+/// planet bearings' load swings by ±0.21 % (±9 % at 1 µm; the ball passes
+/// alone, without transmission error, swing it by ±0.04 %), in either model.
+const SMALL_TE: f64 = 0.02e-6;
+
+/// The transmission-error amplitudes of the second-order check [m], each
+/// twice the last: load swings of ±1.8, ±3.5 and ±7.0 %, where the
+/// difference between the models is well above its zero-amplitude limit
+/// (a few 1e-6 of the lines, near what the integration resolves) and still
+/// quadratic in the amplitude.
+const DOUBLING_TE: [f64; 3] = [0.2e-6, 0.4e-6, 0.8e-6];
 
 /// Both bearing models at the paper's speed and torque with constant mesh
 /// stiffness and the transmission error `te` [m] as the excitation, without
@@ -509,13 +515,12 @@ fn largest(lines: &[&Line]) -> f64 {
 /// the nonlinear model's response to the transmission error is its
 /// linearisation's. Every line of that response counted below 5 kHz agrees
 /// within 1 % at the smaller amplitude where it reaches a tenth of its
-/// signal's strongest line (measured: −0.03 to +0.09 %; the weaker side bands,
-/// 1 % of the strongest, sit among the ball passes' own lines, which the
-/// linearisation does not reproduce, and move by up to 1.1 %); the planet
-/// bearings' load swing is as small as intended in both models.
+/// signal's strongest line (measured: −0.001 to +0.0002 %; the weaker side
+/// bands, 1 % of the strongest, within 0.02 %); the planet bearings' load
+/// swing is as small as intended in both models.
 #[test]
 fn with_a_small_transmission_error_the_driven_lines_agree_with_the_linearisation() {
-    let (_, lines, swing) = small_signal(SMALL_TE[0]);
+    let (_, lines, swing) = small_signal(SMALL_TE);
     assert!(swing[0] < 0.005 && swing[1] < 0.005, "load swing {swing:?}");
     let driven: Vec<&Line> = driven(&lines)
         .into_iter()
@@ -530,45 +535,88 @@ fn with_a_small_transmission_error_the_driven_lines_agree_with_the_linearisation
     assert_within_one_percent(&driven);
 }
 
-/// The full limit-case criterion: (a) every counted line below 5 kHz within
-/// 1 % at the smaller amplitude, and (b) the difference on the strongest
-/// lines a second-order departure, its relative size growing with the
-/// amplitude (ratio between the amplitudes within a factor 2 of theirs).
+/// The limit's order: the nonlinear model's response to the transmission
+/// error departs from its linearisation at second order. On the strongest
+/// lines of that response (half their signal's strongest or more: f_m and
+/// its carrier side bands) the relative difference d(A) is quadratic in the
+/// amplitude A: each doubling quadruples its increment (d(4a) − d(2a) over
+/// d(2a) − d(a) within a factor 2 of 4; measured 3.4–4.3), and its limit at
+/// zero amplitude, d(a) − (d(2a) − d(a))/3, is below 0.01 % (measured within
+/// ±0.001 %). Linearised about a single point, the equilibrium at one cage
+/// angle, the difference was a bias of −0.03 to +0.09 % at any amplitude:
+/// its tangent was not the nonlinear model's along its own motion.
 #[test]
-#[ignore = "fails: the ball passes' own lines (17 f_bp by 6 f_m) differ by a factor 4 even without transmission error, and the driven lines' difference (-0.03 to +0.09 %) does not grow with the amplitude (README, Time response, the small-signal model)"]
 fn with_a_small_transmission_error_the_nonlinear_model_departs_from_its_linearisation_at_second_order(
 ) {
-    let (_, small, _) = small_signal(SMALL_TE[0]);
-    let (_, large, _) = small_signal(SMALL_TE[1]);
-    for l in &small {
+    let runs = DOUBLING_TE.map(|te| small_signal(te).1);
+    let strongest: Vec<&Line> = driven(&runs[0])
+        .into_iter()
+        .filter(|l| l.relative >= 0.5)
+        .collect();
+    assert!(strongest.len() >= 5, "{} strongest lines", strongest.len());
+    for l in strongest {
+        let d = runs.each_ref().map(|run| {
+            run.iter()
+                .find(|m| m.signal == l.signal && m.label == l.label)
+                .unwrap()
+                .difference()
+        });
+        let ratio = (d[2] - d[1]) / (d[1] - d[0]);
+        let limit = d[0] - (d[1] - d[0]) / 3.0;
+        println!(
+            "{} {}: {:+.5} %, {:+.5} %, {:+.5} %; increments' ratio {ratio:.2}, limit {:+.5} %",
+            l.signal,
+            l.label,
+            100.0 * d[0],
+            100.0 * d[1],
+            100.0 * d[2],
+            100.0 * limit
+        );
         assert!(
-            l.difference().abs() <= 0.01,
-            "{} at {:.3} Hz ({}): {:+.2} %",
+            ratio > 2.0 && ratio < 8.0,
+            "{} {}: increments' ratio {ratio} against 4",
+            l.signal,
+            l.label
+        );
+        assert!(
+            limit.abs() < 1e-4,
+            "{} {}: {:+.4} % at zero amplitude",
+            l.signal,
+            l.label,
+            100.0 * limit
+        );
+    }
+}
+
+/// The ball passes' own response, without transmission error: the planet's
+/// tangential velocity and the housing sensor, where it shows (in the sun's,
+/// ring's and carrier's translation the three planets' in-phase ball passes
+/// cancel). Every line of a tenth of its signal's strongest or more (17 f_bp
+/// beside 6 f_m and its side bands, 1.8–2.3 kHz; the sensor's strongest at
+/// 1432 Hz) agrees within 2 % (measured +0.003 to +1.5 %). It is no
+/// small-signal response: the ball passes move a planet bearing's ring by
+/// ±0.19 µm, along its static path within 6 nm rms, and the rest is that
+/// departure's Hertzian second order at the load zone's edge. Linearised
+/// about one point instead of the path, 17 f_bp came out 4.1 times the
+/// nonlinear model's.
+#[test]
+fn without_transmission_error_the_ball_passes_response_is_its_linearisations() {
+    let (_, lines, swing) = small_signal(0.0);
+    assert!(swing[0] < 0.001 && swing[1] < 0.001, "load swing {swing:?}");
+    let strong: Vec<&Line> = lines
+        .iter()
+        .filter(|l| matches!(l.signal, "planet[1].vy" | "sensor.acceleration") && l.relative >= 0.1)
+        .collect();
+    assert!(strong.len() >= 10, "{} lines", strong.len());
+    for l in strong {
+        assert!(
+            l.difference().abs() <= 0.02,
+            "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
             l.signal,
             l.frequency,
             l.label,
-            100.0 * l.difference()
-        );
-    }
-    let amplitude_ratio = SMALL_TE[1] / SMALL_TE[0];
-    for l in small.iter().filter(|l| l.relative >= 0.5) {
-        let m = large
-            .iter()
-            .find(|m| m.signal == l.signal && m.label == l.label)
-            .unwrap();
-        let ratio = m.difference() / l.difference();
-        println!(
-            "{} {}: {:+.4} % → {:+.4} %, ratio {ratio:.2}",
-            l.signal,
-            l.label,
-            100.0 * l.difference(),
-            100.0 * m.difference()
-        );
-        assert!(
-            ratio > amplitude_ratio / 2.0 && ratio < amplitude_ratio * 2.0,
-            "{} {}: ratio {ratio} against {amplitude_ratio}",
-            l.signal,
-            l.label
+            l.nonlinear,
+            l.linearised
         );
     }
 }
