@@ -18,7 +18,7 @@ into the CSV table as it is):
 
 Default timing: 0.2 s settling, 1.0 s recorded (4 whole carrier revolutions at
 1000 rpm ± 5 %), communication step 5e-6 s (200 kHz), sensor bandwidth 10 kHz.
-`sensor.acceleration` is dominated (89 % of its power) by the 37.5 kHz ring-mount
+`sensor.acceleration` is dominated (89 % of its power, measured when it was at 37.5 kHz) by the ring-mount
 mode, and every mesh-stiffness jump makes the acceleration jump, so its spectrum falls
 off only like 1/f: point samples alias whatever the rate. A real accelerometer and its
 anti-alias filter see a band-limited signal; the sweep emulates that by sampling the
@@ -184,7 +184,7 @@ def healthy_spread(torques=(20.0, 30.0, 40.0), speeds_rpm=(1000.0,),
 
 def invalid_cases(**timing) -> list[dict]:
     """Two cases that must fail, each with the FMU's message: a crack deeper than the
-    limit at 60° (4 mm > 3.909 mm) and a module out of range (`gear.module` = 1 m)."""
+    limit at 60° (4 mm > 2.234 mm) and a module out of range (`gear.module` = 1 m)."""
     return [
         make_case("invalid", gear="sun", depth=4.0e-3, angle=math.radians(60.0), **timing),
         make_case("invalid", gear="none", extra={"gear.module": 1.0}, **timing),

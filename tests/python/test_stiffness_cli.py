@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 ZS, ZP, ZR = 28, 21, 71
-M = 3e-3
+M = 2e-3
 A0 = math.radians(20.0)
-X = {"sun": 0.5859375532, "planet": 0.4, "ring": 0.8}
+X = {"sun": 0.1, "planet": 0.8859375532, "ring": 1.2859375532}
 
 
 def inv(a):

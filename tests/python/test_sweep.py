@@ -123,12 +123,13 @@ def test_case_keys_are_stable_and_parameter_based():
 
 
 def test_depth_limit_from_the_model(gearbox_bin):
-    # the message's limit at the default 60 degrees (README: 3.909 mm) ...
-    assert cases.depth_limit(math.radians(60), gearbox=gearbox_bin) == pytest.approx(3.909e-3)
+    # the message's limit at the default 60 degrees: the default sun's root half
+    # thickness 1.935 mm over sin 60 deg, 2.234 mm (the largest whole micrometre below) ...
+    assert cases.depth_limit(math.radians(60), gearbox=gearbox_bin) == pytest.approx(2.234e-3)
     assert cases.depth_limit(math.radians(30), gearbox=gearbox_bin) == pytest.approx(
-        3.910e-3 * math.sin(math.radians(60)) / math.sin(math.radians(30)), abs=2e-6)
+        2.235e-3 * math.sin(math.radians(60)) / math.sin(math.radians(30)), abs=2e-6)
     # ... and the sweep uses it (the printed limit is itself valid)
-    assert cases.largest_valid_depth(math.radians(60), gearbox=gearbox_bin) == pytest.approx(3.909e-3)
+    assert cases.largest_valid_depth(math.radians(60), gearbox=gearbox_bin) == pytest.approx(2.234e-3)
 
 
 # ------------------------------------------------------------------ the sweep
@@ -146,7 +147,7 @@ def client():
 
 
 def small_cases():
-    limit = 3.909e-3
+    limit = 2.234e-3  # the default sun at 60 degrees (test_depth_limit_from_the_model)
     return ([cases.make_case("map", depth=q, **SHORT) for q in (0.0, limit / 2, limit)]
             + [cases.make_case("healthy", gear="none", torque=t, nominal_torque=30.0, **SHORT)
                for t in (27.0, 30.0, 33.0)]
@@ -187,9 +188,9 @@ def test_sweep_table_contents(sweep):
     assert v["mesh_frequency_hz"] == pytest.approx(334.68, abs=0.01)
     assert v["carrier_frequency_hz"] == pytest.approx(1000 / 60 * 28 / 99, rel=1e-9)
     assert v["sun_fault_frequency_hz"] == pytest.approx(3 * 1000 / 60 * 71 / 99, rel=1e-9)
-    assert 1.0 < v["peak_sun_vy_mm_s"] < 10.0  # README: 2.72 mm/s (paper case)
-    assert 2.0 < v["peak_planet_vy_mm_s"] < 20.0  # 6.13
-    assert 0.1 < v["peak_ring_vy_mm_s"] < 2.0  # 0.593
+    assert 1.0 < v["peak_sun_vy_mm_s"] < 10.0  # README: 8.15 mm/s (paper case)
+    assert 2.0 < v["peak_planet_vy_mm_s"] < 20.0  # 14.76
+    assert 0.1 < v["peak_ring_vy_mm_s"] < 2.0  # 0.732
     assert 1.0 < v["rms"] < 200.0 and v["peak"] > v["rms"]
     assert v["crest_factor"] == pytest.approx(v["peak"] / v["rms"])
     assert v["kurtosis"] > 1.5 and v["fm0"] > 0 and v["fm4"] > 1 and v["na4"] > 1
