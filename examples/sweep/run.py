@@ -43,7 +43,7 @@ RECORDED = ("sun.rotating.vy", "planet[1].vy", "ring.rotating.vy", "sensor.accel
 #: The FMU's own running indicators (last carrier revolution), read at the end.
 FMU_INDICATORS = ("indicator.rms", "indicator.peak", "indicator.crest_factor",
                   "indicator.kurtosis")
-FREQUENCIES = ("frequency.mesh", "frequency.carrier", "frequency.sun_fault")
+FREQUENCIES = ("frequency.mesh", "frequency.carrier", "frequency.sun_fault", "analysis.sample_rate")
 
 INDICATOR_COLUMNS = ("rms", "peak", "crest_factor", "kurtosis", "fm0", "fm4", "na4", "ser")
 RESULT_COLUMNS = (

@@ -124,10 +124,11 @@ def test_case_keys_are_stable_and_parameter_based():
 
 def test_depth_limit_from_the_model(gearbox_bin):
     # the message's limit at the default 60 degrees: the default sun's root half
-    # thickness 1.935 mm over sin 60 deg, 2.234 mm (the largest whole micrometre below) ...
+    # thickness 1.935 mm over sin 60 deg, 2.234 mm (the largest whole micrometre below;
+    # the bound itself lies within that micrometre, ~2.2345 mm, and scales as 1/sin) ...
     assert cases.depth_limit(math.radians(60), gearbox=gearbox_bin) == pytest.approx(2.234e-3)
     assert cases.depth_limit(math.radians(30), gearbox=gearbox_bin) == pytest.approx(
-        2.235e-3 * math.sin(math.radians(60)) / math.sin(math.radians(30)), abs=2e-6)
+        2.2345e-3 * math.sin(math.radians(60)) / math.sin(math.radians(30)), abs=2e-6)
     # ... and the sweep uses it (the printed limit is itself valid)
     assert cases.largest_valid_depth(math.radians(60), gearbox=gearbox_bin) == pytest.approx(2.234e-3)
 
@@ -191,7 +192,7 @@ def test_sweep_table_contents(sweep):
     assert 1.0 < v["peak_sun_vy_mm_s"] < 10.0  # README: 8.15 mm/s (paper case)
     assert 2.0 < v["peak_planet_vy_mm_s"] < 20.0  # 14.76
     assert 0.1 < v["peak_ring_vy_mm_s"] < 2.0  # 0.732
-    assert 1.0 < v["rms"] < 200.0 and v["peak"] > v["rms"]
+    assert 0.1 < v["rms"] < 200.0 and v["peak"] > v["rms"]  # 0.78 m/s2 in the 10 kHz band
     assert v["crest_factor"] == pytest.approx(v["peak"] / v["rms"])
     assert v["kurtosis"] > 1.5 and v["fm0"] > 0 and v["fm4"] > 1 and v["na4"] > 1
     assert v["revolutions"] == 1
@@ -215,7 +216,7 @@ def test_failures_are_recorded_with_the_message(sweep):
     rows = {(r["group"], r["extra"].get("gear.module")): r for r in run.read_table(out)}
     deep = rows[("invalid", None)]
     assert deep["status"] == "error"
-    assert "crack.depth" in deep["error"] and "largest depth at this angle is 0.003909 m" in deep["error"]
+    assert "crack.depth" in deep["error"] and "largest depth at this angle is 0.002234 m" in deep["error"]
     assert deep["error"].startswith("fmi2ExitInitializationMode")
     module = rows[("invalid", 1.0)]
     assert module["status"] == "error"
@@ -270,7 +271,7 @@ def test_a_killed_worker_loses_no_case(tmp_path):
     client = Client(cluster)
     try:
         client.wait_for_workers(2)
-        case_list = [cases.make_case("map", depth=q * 1e-3, **SHORT) for q in np.linspace(0, 3.9, 8)]
+        case_list = [cases.make_case("map", depth=q * 1e-3, **SHORT) for q in np.linspace(0, 2.2, 8)]
         killed = {}
 
         def kill_busy_worker(row, done, c):
@@ -303,9 +304,13 @@ def test_a_killed_worker_loses_no_case(tmp_path):
 @needs_fmu
 def test_fmu_running_indicators_match_ours_on_the_last_completed_revolution():
     """The FMU's indicator.* are the statistics of sensor.acceleration sampled at
-    20 kHz over the last completed carrier revolution [k, k+1)/f_c: with a 5e-5 s
-    communication step we read the same samples and must find the same numbers."""
-    case = cases.make_case("check", gear="none", settle=0.0, duration=0.45, step=5e-5)
+    analysis.sample_rate over the last completed carrier revolution [k, k+1)/f_c:
+    with that rate's inverse as the communication step we read the same samples and
+    must find the same numbers."""
+    probe = cases.make_case("probe", gear="none", settle=0.0, duration=1e-3, step=1e-4)
+    rate = run.simulate_case(probe, str(FMU))[1]["frequencies"]["analysis.sample_rate"]
+    assert rate > 2 * 22_000.0  # above twice the default's top mode (22.6 kHz)
+    case = cases.make_case("check", gear="none", settle=0.0, duration=0.45, step=1.0 / rate)
     record, info = run.simulate_case(case, str(FMU))
     fc = info["frequencies"]["frequency.carrier"]
     t, x = record["t"], record["sensor.acceleration"]
