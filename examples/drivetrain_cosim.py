@@ -50,6 +50,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import figure_layout  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import signal  # noqa: E402
 from fmpy import extract, read_model_description  # noqa: E402
@@ -247,7 +248,7 @@ def plot(data, info, args, png):
                 "spectrogram of mesh.sun_planet[1].force; dashed: 1×, 2×, 3× mesh frequency z_s z_r/(z_s+z_r)·f_s")
     axes[4].set_xlabel("time [s]")
     fig.tight_layout()
-    fig.savefig(png, dpi=110)
+    figure_layout.save(fig, png, 110)
 
 
 def main(argv=None):

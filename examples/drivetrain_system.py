@@ -178,6 +178,8 @@ def plot(times, cosim, direct, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    import figure_layout
+
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     col = {r: k for k, r in enumerate(RECORDED)}
     for label, x, style in (("libcosim (SSP)", cosim, "-"), ("fmpy", direct, "--")):
@@ -194,7 +196,7 @@ def plot(times, cosim, direct, path):
         ax.legend(fontsize=7)
     fig.suptitle("DC motor → PlanetaryGearbox_TorquePorts → fan: libcosim and fmpy")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    figure_layout.save(fig, path, 110)
     print(f"wrote {path}")
 
 

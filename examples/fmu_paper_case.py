@@ -33,6 +33,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import figure_layout  # noqa: E402
 import numpy as np  # noqa: E402
 from fmpy import extract, read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
@@ -174,7 +175,7 @@ def main(argv=None):
     axes[-1].set_xlabel("frequency [Hz]")
     fig.tight_layout()
     png = args.out / "fmu_paper_case.png"
-    fig.savefig(png, dpi=110)
+    figure_layout.save(fig, png, 110)
     print(f"wrote {png}")
 
 

@@ -19,6 +19,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import figure_layout  # noqa: E402
 import numpy as np  # noqa: E402
 
 
@@ -66,12 +67,16 @@ def plot_campbell(data, path):
     for c in data["crossings"]:
         # Members of a split pair cross side by side: label one above, one below.
         dy = 5 if c["mode_index"] % 2 else -11
+        # Labels of crossings near the right edge go to the left of their marker,
+        # so that no label runs past the panel.
+        right = c["speed_rpm"] > 0.85 * data["speeds_rpm"][-1]
         zoom.annotate(f"{c['harmonic']}×, #{c['mode_index']}", (c["speed_rpm"], c["frequency_hz"]),
-                      textcoords="offset points", xytext=(4, dy), fontsize=7, color="tab:red")
+                      textcoords="offset points", xytext=(-4 if right else 4, dy),
+                      ha="right" if right else "left", fontsize=7, color="tab:red")
     zoom.legend(loc="upper left", fontsize=8)
     fig.suptitle("Campbell diagram (gyroscopic model; mode index = rank in the ascending list)")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    figure_layout.save(fig, path, 120)
     plt.close(fig)
 
 

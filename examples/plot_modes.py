@@ -22,6 +22,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import figure_layout  # noqa: E402
 import numpy as np  # noqa: E402
 
 CENTRAL = ("carrier", "ring", "sun")
@@ -108,7 +109,7 @@ def plot_modes(data, path, max_modes):
     fig.suptitle(f"Mode shapes at zero carrier speed, {n} planets "
                  "(arrows: translation; curved arrows: rotation u = r·θ)", fontsize=11)
     fig.tight_layout(rect=(0, 0.04, 1, 0.97))
-    fig.savefig(path, dpi=120)
+    figure_layout.save(fig, path, 120)
     plt.close(fig)
 
 

@@ -21,6 +21,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import figure_layout  # noqa: E402
 import numpy as np  # noqa: E402
 
 
@@ -36,7 +37,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         csv_path = pathlib.Path(tmp) / "runup.csv"
         res = subprocess.run([args.gearbox, "simulate", "--duration", str(args.duration), "--ramp-to",
-                              str(args.to_rpm), "--sample-rate", "20000", "--json", "--csv", str(csv_path)],
+                              str(args.to_rpm), "--json", "--csv", str(csv_path)],
                              check=True, capture_output=True, text=True)
         report = json.loads(res.stdout)
         with open(csv_path) as f:
@@ -45,8 +46,10 @@ def main():
             cols = [head.index("time"), head.index("sensor.acceleration"), head.index("output_speed")]
             data = np.array([[float(r[i]) for i in cols] for r in rows])
     t, x, w_out = data[:, 0], data[:, 1], data[:, 2]
-    fs = 20000.0
-    n = 2048
+    # The CLI's default rate, which resolves every mode (a 20 kHz record folded the
+    # ring-mount mode onto the waterfall's band).
+    fs = report["sample_rate_hz"]
+    n = 4096
     starts = range(0, len(x) - n, n // 4)
     window = np.hanning(n)
     spec = np.array([np.abs(np.fft.rfft((x[s:s + n] - x[s:s + n].mean()) * window)) * 2 / window.sum()
@@ -64,7 +67,7 @@ def main():
     ax.set_ylabel("time [s] (speed rising)")
     ax.set_title(f"run-up to {args.to_rpm:.0f} rpm: sensor acceleration [dB re 1 m/s²], mesh harmonics dashed")
     fig.tight_layout()
-    fig.savefig(out / "runup_waterfall.png", dpi=110)
+    figure_layout.save(fig, out / "runup_waterfall.png", 110)
     orders = report["order_spectrum"]
     fig, ax = plt.subplots(figsize=(9, 3.5))
     ax.semilogy(orders["orders_per_carrier_revolution"], orders["amplitude"], lw=0.8)
@@ -75,7 +78,7 @@ def main():
     ax.set_ylabel("amplitude [m/s²]")
     ax.set_title("order-tracked spectrum of the sensor over the run-up (mesh orders 71, 142, 213)")
     fig.tight_layout()
-    fig.savefig(out / "runup_orders.png", dpi=110)
+    figure_layout.save(fig, out / "runup_orders.png", 110)
     print(f"wrote {out / 'runup_waterfall.png'} and {out / 'runup_orders.png'}")
 
 

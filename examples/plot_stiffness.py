@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import figure_layout  # noqa: E402
 
 
 def gearbox_json(binary, *args, config=""):
@@ -43,7 +44,7 @@ def plot_mesh(data, path):
     axes[1].set_xlabel("position [mesh cycles] (one revolution of the sun relative to the carrier)")
     axes[0].set_xlim(0, 6)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    figure_layout.save(fig, path, 120)
 
 
 def plot_bearings(data, path):
@@ -62,7 +63,7 @@ def plot_bearings(data, path):
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    figure_layout.save(fig, path, 120)
 
 
 def main():

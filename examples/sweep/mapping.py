@@ -235,6 +235,8 @@ def plot_mapping(rows, mapping, out_dir, indicators=INDICATORS) -> list[Path]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from .. import figure_layout
+
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     bands = healthy_bands(rows, indicators)
@@ -276,7 +278,7 @@ def plot_mapping(rows, mapping, out_dir, indicators=INDICATORS) -> list[Path]:
                      "shaded); bands min/max ± 3σ of the healthy cases", fontsize=8)
         fig.tight_layout()
         path = out_dir / f"{name}.png"
-        fig.savefig(path, dpi=110)
+        figure_layout.save(fig, path, 110)
         plt.close(fig)
         files.append(path)
     # overview: relative to the healthy nominal value, nominal map torque
@@ -312,7 +314,7 @@ def plot_mapping(rows, mapping, out_dir, indicators=INDICATORS) -> list[Path]:
                      "grey: healthy band (full spread), dark grey: same-speed band", fontsize=9)
         fig.tight_layout()
         path = out_dir / "overview.png"
-        fig.savefig(path, dpi=100)
+        figure_layout.save(fig, path, 100)
         plt.close(fig)
         files.append(path)
     return files

@@ -1,4 +1,4 @@
-"""Shared fixtures: the gearbox CLI built by scripts/test.sh."""
+"""Shared fixtures (the gearbox CLI built by scripts/test.sh) and the figure check."""
 import json
 import os
 import pathlib
@@ -41,3 +41,28 @@ def run_json(run_cli):
         return json.loads(run_cli(*args, "--json", config=config).stdout)
 
     return run
+
+
+def coloured(path):
+    """Where a PNG is not grey: R, G and B not all equal."""
+    import numpy as np
+    from matplotlib import image
+
+    rgb = np.round(image.imread(path)[..., :3] * 255).astype(int)
+    return rgb.max(axis=-1) != rgb.min(axis=-1)
+
+
+def stray_ink(path, layout):
+    """The coloured pixels of the PNG `path` outside every plot area of `layout`
+    ({"width", "height", "plot_areas": [[x0, y0, x1, y1), ...]} in pixels, as
+    `gearbox paper --out` and examples/figure_layout.py write it), as (row,
+    column) pairs. Figures draw data in colour and text, axes and grids in
+    greys, so these are data drawn outside their panels."""
+    import numpy as np
+
+    ink = coloured(path)
+    assert ink.shape == (layout["height"], layout["width"]), (path, ink.shape)
+    outside = np.ones_like(ink)
+    for x0, y0, x1, y1 in layout["plot_areas"]:
+        outside[y0:y1, x0:x1] = False
+    return np.argwhere(ink & outside)

@@ -11,6 +11,8 @@ import pytest
 matplotlib = pytest.importorskip("matplotlib")
 from matplotlib import image  # noqa: E402
 
+from conftest import coloured, stray_ink  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 ZS, ZR = 28, 71
 SPEED_RPM = 1000.0
@@ -71,12 +73,6 @@ def test_figures_are_drawn(paper, name, size, colours):
         assert np.sum(np.all(rgb == colour, axis=1)) > 2000, (name, colour)
 
 
-def coloured(path):
-    """Where a PNG is not grey: R, G and B not all equal."""
-    rgb = np.round(image.imread(path)[..., :3] * 255).astype(int)
-    return rgb.max(axis=-1) != rgb.min(axis=-1)
-
-
 def test_nothing_is_drawn_outside_the_panels(paper):
     """The figures draw data, markers and their labels in colour, and text,
     axes and grid in black and greys (anti-aliased black on white stays
@@ -92,10 +88,7 @@ def test_nothing_is_drawn_outside_the_panels(paper):
     for name, figure in layout.items():
         for path in (out / name, ROOT / "docs" / "img" / name):
             ink = coloured(path)
-            assert ink.shape == (figure["height"], figure["width"]), path
-            outside = np.ones_like(ink)
             for x0, y0, x1, y1 in figure["plot_areas"]:
-                outside[y0:y1, x0:x1] = False
                 assert ink[y0:y1, x0:x1].sum() > 5000, f"{path}: panel {x0, y0, x1, y1} has no data"
-            stray = np.argwhere(ink & outside)
+            stray = stray_ink(path, figure)
             assert len(stray) == 0, f"{path}: {len(stray)} coloured pixels outside the panels, e.g. (row, column) {stray[:5].tolist()}"
