@@ -241,12 +241,20 @@ fn linker_env(triple: &str) -> String {
     )
 }
 
-/// A `cargo build --release --lib` of the gearbox library.
+/// A `cargo build --release --lib` of the gearbox library, without the
+/// command-line tool's dependencies (the `cli` feature).
 fn cargo_build(root: &Path) -> Command {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
-    cmd.args(["build", "--release", "--lib", "-p", "planetary_gearbox"])
-        .current_dir(root);
+    cmd.args([
+        "build",
+        "--release",
+        "--lib",
+        "-p",
+        "planetary_gearbox",
+        "--no-default-features",
+    ])
+    .current_dir(root);
     cmd
 }
 
