@@ -5,15 +5,18 @@
 //! parameter set (e.g. `simulation.tolerance = 1e-5` or
 //! `ring.bearing_stiffness = 1e9`) for comparison.
 //!
-//! Runs 0.2 s of settling and 1.0 s recorded at 20 kHz (what `gearbox paper`
-//! does per case, shorter), three times, and prints the best and median;
+//! Runs 0.2 s of settling and 1.0 s recorded at the rate resolving every
+//! mode (what `gearbox paper` does per case, shorter), three times, and
+//! prints the best and median;
 //! then the cost of one evaluation of the equations of motion (the
 //! right-hand side, at the start state, median of five batches).
 
 use std::time::Instant;
 
 use planetary_gearbox::dynamics::{record, Inputs, Kinematics, RunSpec, Simulation, Stiffness};
+use planetary_gearbox::gear::GearSetStiffness;
 use planetary_gearbox::params::Params;
+use planetary_gearbox::system::{response_sample_rate, PlanetarySystem};
 
 fn main() {
     let p = match std::env::var_os("GEARBOX_CONFIG") {
@@ -21,10 +24,13 @@ fn main() {
             .unwrap_or_else(|e| panic!("GEARBOX_CONFIG: {e}")),
         None => Params::default(),
     };
+    let gears = GearSetStiffness::new(&p).expect("the parameter set builds");
+    let sample_rate = response_sample_rate(&PlanetarySystem::new(&p, &gears).expect("it builds"))
+        .expect("it has modes");
     let run = RunSpec {
         settle: 0.2,
         duration: 1.0,
-        sample_rate: 20_000.0,
+        sample_rate,
         final_speed: p.operating_input_speed,
     };
     let simulated = run.settle + run.duration;
@@ -38,8 +44,8 @@ fn main() {
     }
     rates.sort_by(f64::total_cmp);
     println!(
-        "rust: sim_s_per_wall_s={:.3} (median {:.3}) steps={} rejected={} rhs={} tolerance={}",
-        rates[2], rates[1], stats[0], stats[1], stats[2], p.simulation_tolerance
+        "rust: sim_s_per_wall_s={:.3} (median {:.3}) steps={} rejected={} rhs={} tolerance={} sample_rate_hz={}",
+        rates[2], rates[1], stats[0], stats[1], stats[2], p.simulation_tolerance, sample_rate
     );
     println!("rust: rhs_evaluation_us={:.3}", evaluation_cost(&p) * 1e6);
 }

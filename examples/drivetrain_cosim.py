@@ -1,6 +1,8 @@
 """A drivetrain co-simulation: DC motor + PI speed control -> gearbox FMU -> load machine.
 
-Three models are coupled by a fixed-step master loop (default 1e-4 s):
+Three models are coupled by a fixed-step master loop (default: the inverse of the
+FMU's `analysis.sample_rate`, 17.5 µs for the defaults, so that the sensor signal and
+its spectrogram resolve every mode):
 
 * DC motor (Python, Heun/RK2 at the master step): armature
   L di/dt = V - R i - k w_m, air-gap torque T_m = k i (k_t = k_e = k), rotor
@@ -119,8 +121,6 @@ def cosimulate(fmu_path, args):
     vr = {v.name: v.valueReference for v in md.modelVariables}
     motor, load = Motor(), Load(J=args.load_inertia)
     w0, w1 = args.rpm_from * RPM, args.rpm_to * RPM
-    h = args.step
-    n = int(round((args.hold + args.ramp + args.tail) / h))
     with tempfile.TemporaryDirectory() as tmp:
         unzipdir = extract(str(fmu_path), unzipdir=tmp)
         fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
@@ -139,6 +139,10 @@ def cosimulate(fmu_path, args):
         fmu.setReal([vr["input_speed"], vr["input_torque"]], [w0, t_in])
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
+        # The master step: by default the FMU's analysis.sample_rate inverse, at which
+        # the outputs (the sensor's spectrogram below) resolve every mode.
+        h = args.step or 1.0 / fmu.getReal([vr["analysis.sample_rate"]])[0]
+        n = int(round((args.hold + args.ramp + args.tail) / h))
         out_vrs = [vr[s] for s in ("output_torque", "output_speed", "sensor.acceleration", "mesh.sun_planet[1].force")]
         t_out, w_out, acc, f_sp = fmu.getReal(out_vrs)
         t_gb = ratio * t_in - t_out if args.gearbox_torque else 0.0
@@ -178,14 +182,14 @@ def cosimulate(fmu_path, args):
         fmu.terminate()
         fmu.freeInstance()
     data = {name: rec[:, j] for j, name in enumerate(names)}
-    return data, {"ratio": ratio, "zs": zs, "zr": zr, "wall": wall, "steps": n, "f_mesh0": f_mesh0,
+    return data, {"ratio": ratio, "zs": zs, "zr": zr, "wall": wall, "steps": n, "step": h, "f_mesh0": f_mesh0,
                   "J_total": J_total, "motor": motor, "load": load}
 
 
 def spectrogram(ax, t, x, f_mesh, step, title):
     """Spectrogram (dB, 50 dB range) of x after the first sample, above 100 Hz, with the mesh harmonics."""
     fs = 1.0 / step
-    nper = 1024
+    nper = int(2 ** round(math.log2(0.1 * fs)))  # ~0.1 s windows whatever the rate
     sos = signal.butter(4, 100.0, "highpass", fs=fs, output="sos")
     f, ts, sxx = signal.spectrogram(signal.sosfiltfilt(sos, x[1:]), fs=fs, window="hann",
                                     nperseg=nper, noverlap=nper * 7 // 8, scaling="spectrum")
@@ -217,7 +221,7 @@ def plot(data, info, args, png):
     lines = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
     ax.legend(lines, [ln.get_label() for ln in lines], loc="lower right", fontsize=8)
     ax.set_title(f"DC motor + PI speed control → planetary gearbox FMU (i = {zs + zr}/{zs} = {ratio:.4f}) "
-                 f"→ load machine, master step {args.step:g} s", fontsize=9)
+                 f"→ load machine, master step {info['step']:.3g} s", fontsize=9)
     ax.grid(alpha=0.3)
 
     ax = axes[1]
@@ -241,10 +245,10 @@ def plot(data, info, args, png):
     ax.grid(alpha=0.3)
 
     f_mesh = zs * zr / (zs + zr) * data["w_m"] / (2 * math.pi)
-    spectrogram(axes[3], t, data["acc"], f_mesh, args.step,
-                "spectrogram of sensor.acceleration (sampled at the master step, so the modes above "
-                f"{0.5 / args.step:.0f} Hz alias into it)")
-    spectrogram(axes[4], t, data["F_sp"], f_mesh, args.step,
+    spectrogram(axes[3], t, data["acc"], f_mesh, info["step"],
+                f"spectrogram of sensor.acceleration (master step {info['step']:.3g} s: "
+                f"every mode below {0.5 / info['step']:.0f} Hz resolved)")
+    spectrogram(axes[4], t, data["F_sp"], f_mesh, info["step"],
                 "spectrogram of mesh.sun_planet[1].force; dashed: 1×, 2×, 3× mesh frequency z_s z_r/(z_s+z_r)·f_s")
     axes[4].set_xlabel("time [s]")
     fig.tight_layout()
@@ -255,7 +259,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--fmu", type=pathlib.Path, default=DEFAULT_FMU, help="the FMU (built if the default is missing)")
     ap.add_argument("--out", type=pathlib.Path, default=pathlib.Path("out"), help="output directory (default out/)")
-    ap.add_argument("--step", type=float, default=1e-4, help="master (communication) step [s] (default 1e-4)")
+    ap.add_argument("--step", type=float, default=None,
+                    help="master (communication) step [s] (default: 1/analysis.sample_rate, which resolves every mode)")
     ap.add_argument("--rpm-from", type=float, default=200.0, help="initial motor speed [rpm] (default 200)")
     ap.add_argument("--rpm-to", type=float, default=1000.0, help="final motor speed [rpm] (default 1000)")
     ap.add_argument("--hold", type=float, default=0.1, help="time at the initial speed [s] (default 0.1)")
@@ -279,7 +284,7 @@ def main(argv=None):
     steady = t > args.hold + args.ramp + 0.1
     follow = np.abs(data["w_l"] - data["w_out"]) / np.maximum(data["w_out"], 1e-9)
     kin = np.abs(data["w_out"] * ratio / data["w_m"] - 1)
-    print(f"{info['steps']} master steps of {args.step:g} s ({t[-1]:.2f} s) in {info['wall']:.1f} s wall time")
+    print(f"{info['steps']} master steps of {info['step']:.3g} s ({t[-1]:.2f} s) in {info['wall']:.1f} s wall time")
     print(f"ratio i = {ratio:.5f}; drivetrain inertia at the motor J_m + J_l/i^2 = {info['J_total']:.4f} kg.m2")
     print(f"speed tracking during the ramp: max |w_ref - w_m| = {np.max(np.abs(data['w_ref'] - data['w_m'])[ramp]) / RPM:.2f} rpm")
     print(f"final speeds: motor {data['w_m'][-1] / RPM:.1f} rpm, gearbox output {data['w_out'][-1] / RPM:.2f} rpm, "

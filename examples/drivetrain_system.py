@@ -40,7 +40,7 @@ CONNECTIONS = [
     (("fan", "torque"), ("gearbox", "load_torque")),
 ]
 RECORDED = [("motor", "torque"), ("motor", "current"), ("gearbox", "input_speed"), ("gearbox", "output_speed"),
-            ("fan", "torque"), ("gearbox", "sensor.acceleration")]
+            ("fan", "torque"), ("gearbox", "indicator.rms")]
 
 
 def ssd_parameters():
@@ -187,10 +187,12 @@ def plot(times, cosim, direct, path):
         axes[0].plot(times, x[:, col[("gearbox", "output_speed")]], style, label=f"output speed, {label}")
         axes[1].plot(times, x[:, col[("motor", "torque")]], style, label=f"motor torque, {label}")
         axes[1].plot(times, x[:, col[("fan", "torque")]], style, label=f"fan torque, {label}")
-    axes[2].plot(times, direct[:, col[("gearbox", "sensor.acceleration")]], lw=0.3)
+    # The sensor's running RMS over the last carrier revolution, which the FMU samples at
+    # analysis.sample_rate: the raw signal at this master step would fold its top modes.
+    axes[2].plot(times, direct[:, col[("gearbox", "indicator.rms")]], lw=0.8)
     axes[0].set_ylabel("rad/s")
     axes[1].set_ylabel("N·m")
-    axes[2].set_ylabel("housing sensor, m/s²")
+    axes[2].set_ylabel("sensor RMS per\ncarrier revolution, m/s²")
     axes[2].set_xlabel("time [s]")
     for ax in axes[:2]:
         ax.legend(fontsize=7)

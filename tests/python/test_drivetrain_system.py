@@ -40,7 +40,7 @@ def runs(tmp_path_factory):
 def test_the_ssp_runs_in_libcosim_and_agrees_with_fmpy(runs):
     times, cosim, direct, _ = runs
     assert cosim.shape == direct.shape == (len(times), len(ds.RECORDED))
-    ports = [k for k, (c, n) in enumerate(ds.RECORDED) if n != "sensor.acceleration"]
+    ports = [k for k, (c, n) in enumerate(ds.RECORDED) if n != "indicator.rms"]
     diff = {f"{ds.RECORDED[k][0]}.{ds.RECORDED[k][1]}": float(np.max(np.abs(cosim[:, k] - direct[:, k])) / np.max(np.abs(direct[:, k])))
             for k in ports}
     report("libcosim vs fmpy", **{k: f"{v:.1e} of the peak" for k, v in diff.items()})
