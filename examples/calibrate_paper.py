@@ -36,9 +36,13 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 MODAL_TARGETS = {"lowest mode [Hz]": 1104.0, "highest mode [Hz]": 23060.0}
 PEAK_TARGETS = {"sun": 5.25, "planet": 2.83, "ring": 0.295}
 RISE_TARGETS = {"sun": 8.77 / 5.25, "planet": 3.95 / 2.83}
+# Preloads only: with zero clearance a shaft bearing under little more than its shaft's
+# weight leaves its upper balls unloaded, and the shaft rattles in it (README, modal
+# analysis); the grid's sets with a zero clearance fit the modal ends as well (sun -3 µm
+# with carrier 0: RMS log error 0.013 against 0.014 for the defaults).
 MODAL_GRID = {
-    "sun.bearing.clearance": [-9e-6, -5e-6, -3e-6, -2e-6, -1e-6, 0.0],
-    "carrier.bearing.clearance": [-9e-6, -5e-6, -3e-6, -2e-6, -1e-6, 0.0],
+    "sun.bearing.clearance": [-9e-6, -5e-6, -3e-6, -2e-6, -1e-6],
+    "carrier.bearing.clearance": [-9e-6, -5e-6, -3e-6, -2e-6, -1e-6],
 }
 RESPONSE_GRID = {
     "mesh.damping_ratio": [0.1, 0.15],
@@ -82,6 +86,12 @@ def score(figures, targets):
     return math.sqrt(sum(math.log(figures[k] / targets[k]) ** 2 for k in targets) / len(targets))
 
 
+def print_residuals(label, values, figures, targets):
+    print(f"residuals of {label} ({values}), rms log error {score(figures, targets):.3f}:")
+    for k, target in targets.items():
+        print(f"  {k:<32} paper {target:>10.4g}  model {figures[k]:>10.4g}  {100 * (figures[k] / target - 1):+7.1f} %")
+
+
 def search(label, grid, evaluate, targets, top):
     rows = []
     for combo in itertools.product(*grid.values()):
@@ -93,10 +103,8 @@ def search(label, grid, evaluate, targets, top):
     print(f"\n{label}: best {top} of {len(rows)} sets")
     for s, values, _ in rows[:top]:
         print(f"  rms log error {s:.3f}: {values}")
-    s, values, figures = rows[0]
-    print(f"residuals of the best set ({values}):")
-    for k, target in targets.items():
-        print(f"  {k:<32} paper {target:>10.4g}  model {figures[k]:>10.4g}  {100 * (figures[k] / target - 1):+7.1f} %")
+    _, values, figures = rows[0]
+    print_residuals("the best set", values, figures, targets)
     return values
 
 
@@ -109,6 +117,7 @@ def main():
                       MODAL_TARGETS, args.top)
     search("time response", RESPONSE_GRID,
            lambda v: response_figures(args.gearbox, {**supports, **v}), response_targets(), args.top)
+    print_residuals("the defaults", "no overrides", response_figures(args.gearbox, {}), response_targets())
 
 
 if __name__ == "__main__":
