@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{b1868a6c-97a5-cffd-ddf6-f6da103ce1ee}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{41343a54-ca32-1fd9-6566-f6cc5b9a2988}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanetaryGearbox" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -184,8 +184,8 @@
     <ScalarVariable name="mesh.damping_ratio" valueReference="39" description="Viscous damping ratio of each mesh: c = 2ζ√(k̄ m_e) with m_e the pair&apos;s equivalent mass along the line of action" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.5e-1" min="0e0" max="1e0"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.damping_ratio" valueReference="40" description="Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m) (default 0.05: bearings with the bolted joint of the ring&apos;s mount, examples/calibrate_paper.py)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="5e-2" min="0e0" max="1e0"/>
+    <ScalarVariable name="bearing.damping_ratio" valueReference="40" description="Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m) (default 0.1: bearings with the bolted joint of the ring&apos;s mount, the top of the range examples/calibrate_paper.py searches and its best)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-1" min="0e0" max="1e0"/>
     </ScalarVariable>
     <ScalarVariable name="mesh.transmission_error" valueReference="41" description="Signed amplitude of the static transmission error at the mesh frequency (e = A sin 2πφ on every mesh at its position φ; the sign sets its phase against the stiffness variation)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1e-6" min="-1e-3" max="1e-3"/>

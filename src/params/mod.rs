@@ -365,8 +365,8 @@ define_params! {
     // Damping and excitation ----------------------------------------------------
     mesh_damping_ratio: f64 = 0.15, "mesh.damping_ratio", "1", [0.0, 1.0],
         "Viscous damping ratio of each mesh: c = 2ζ√(k̄ m_e) with m_e the pair's equivalent mass along the line of action";
-    bearing_damping_ratio: f64 = 0.05, "bearing.damping_ratio", "1", [0.0, 1.0],
-        "Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m) (default 0.05: bearings with the bolted joint of the ring's mount, examples/calibrate_paper.py)";
+    bearing_damping_ratio: f64 = 0.1, "bearing.damping_ratio", "1", [0.0, 1.0],
+        "Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m) (default 0.1: bearings with the bolted joint of the ring's mount, the top of the range examples/calibrate_paper.py searches and its best)";
     mesh_transmission_error: f64 = 1.0e-6, "mesh.transmission_error", "m", [-1e-3, 1e-3],
         "Signed amplitude of the static transmission error at the mesh frequency (e = A sin 2πφ on every mesh at its position φ; the sign sets its phase against the stiffness variation)";
     sensor_angle: f64 = deg(90.0), "sensor.angle", "rad", [0.0, 2.0 * PI],

@@ -276,7 +276,7 @@ def test_run_up_from_standstill_against_a_fan_settles_at_the_analytic_speed(port
     if ports_model.ports == "speed" and max(curve_error, ratio_error) >= 0.01:
         # Measured with the module-2 defaults: the start in the backlash rings the
         # motor-load mode through the shafts (245 Hz) and the light set rattles in
-        # its backlash while the torque swings through zero: 1.0 % (curve) and 1.75 %
+        # its backlash while the torque swings through zero: 1.0 % (curve) and 1.7 %
         # (ratio) 20 ms after the start, 0.57 % at 50 ms; half the communication step
         # changes it little (1.5 %), zero backlash halves it (0.83 %). Open (issue 12's
         # criterion, README known limits); the earlier module-3 set met it.
