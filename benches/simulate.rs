@@ -13,10 +13,10 @@
 
 use std::time::Instant;
 
-use planetary_gearbox::dynamics::{record, Inputs, Kinematics, RunSpec, Simulation, Stiffness};
-use planetary_gearbox::gear::GearSetStiffness;
+use planetary_gearbox::dynamics::{
+    record, resolving_sample_rate, Inputs, Kinematics, RunSpec, Simulation, Stiffness,
+};
 use planetary_gearbox::params::Params;
-use planetary_gearbox::system::{response_sample_rate, PlanetarySystem};
 
 fn main() {
     let p = match std::env::var_os("GEARBOX_CONFIG") {
@@ -24,9 +24,7 @@ fn main() {
             .unwrap_or_else(|e| panic!("GEARBOX_CONFIG: {e}")),
         None => Params::default(),
     };
-    let gears = GearSetStiffness::new(&p).expect("the parameter set builds");
-    let sample_rate = response_sample_rate(&PlanetarySystem::new(&p, &gears).expect("it builds"))
-        .expect("it has modes");
+    let sample_rate = resolving_sample_rate(&p).expect("the parameter set builds");
     let run = RunSpec {
         settle: 0.2,
         duration: 1.0,

@@ -6,10 +6,9 @@ use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use planetary_gearbox::analysis::{amplitude_spectrum, peak_near, Window};
-use planetary_gearbox::dynamics::{record, RunSpec, Simulation, Stiffness};
-use planetary_gearbox::gear::GearSetStiffness;
+use planetary_gearbox::dynamics::{record, resolving_sample_rate, RunSpec, Simulation, Stiffness};
 use planetary_gearbox::params::{parse_config, CrackedGear, Params};
-use planetary_gearbox::system::{planet_offset, response_sample_rate, Central, PlanetarySystem};
+use planetary_gearbox::system::{planet_offset, Central};
 
 /// Constant stiffness, no damping, no excitation (no weight either: turning
 /// with the housing, it would be a time-varying force in the carrier frame); the carrier held by a
@@ -133,8 +132,7 @@ fn harmonic_torque_response_matches_the_modal_solution() {
 /// The rate resolving every mode of `p` (the top one folds onto the mesh
 /// harmonics' neighbourhood in 20 kHz samples).
 fn resolving(p: &Params) -> f64 {
-    let gears = GearSetStiffness::new(p).unwrap();
-    response_sample_rate(&PlanetarySystem::new(p, &gears).unwrap()).unwrap()
+    resolving_sample_rate(p).unwrap()
 }
 
 fn paper_run(p: &Params, duration: f64) -> planetary_gearbox::dynamics::Recording {

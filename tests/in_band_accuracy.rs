@@ -10,10 +10,8 @@
 //! bench sensor passes them.
 
 use planetary_gearbox::analysis::{amplitude_spectrum, peak_near, Window};
-use planetary_gearbox::dynamics::{record, Recording, RunSpec};
-use planetary_gearbox::gear::GearSetStiffness;
+use planetary_gearbox::dynamics::{record, resolving_sample_rate, Recording, RunSpec};
 use planetary_gearbox::params::Params;
-use planetary_gearbox::system::{response_sample_rate, PlanetarySystem};
 use rustfft::{num_complex::Complex, FftPlanner};
 
 const BAND_HZ: f64 = 10_000.0;
@@ -28,8 +26,7 @@ const OUTPUTS: [&str; 5] = [
 ];
 
 fn run(p: &Params) -> (Recording, f64) {
-    let gears = GearSetStiffness::new(p).unwrap();
-    let rate = response_sample_rate(&PlanetarySystem::new(p, &gears).unwrap()).unwrap();
+    let rate = resolving_sample_rate(p).unwrap();
     let spec = RunSpec {
         settle: 0.2,
         duration: 0.5,

@@ -608,24 +608,20 @@ fn without_transmission_error_the_ball_passes_response_is_its_linearisations() {
         .filter(|l| matches!(l.signal, "planet[1].vy" | "sensor.acceleration") && l.relative >= 0.1)
         .collect();
     assert!(strong.len() >= 10, "{} lines", strong.len());
-    for l in strong {
-        assert!(
-            l.difference().abs() <= 0.02,
-            "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
-            l.signal,
-            l.frequency,
-            l.label,
-            l.nonlinear,
-            l.linearised
-        );
-    }
+    assert_within(&strong, 0.02);
 }
 
 /// Every line's nonlinear and linearised amplitudes within 1 % of each other.
 fn assert_within_one_percent<L: std::borrow::Borrow<Line>>(lines: &[L]) {
+    assert_within(lines, 0.01);
+}
+
+/// Every line's nonlinear and linearised amplitudes within `tolerance`
+/// (relative) of each other.
+fn assert_within<L: std::borrow::Borrow<Line>>(lines: &[L], tolerance: f64) {
     for l in lines.iter().map(|l| l.borrow()) {
         assert!(
-            l.difference().abs() <= 0.01,
+            l.difference().abs() <= tolerance,
             "{} at {:.3} Hz ({}): nonlinear {:e}, linearised {:e}",
             l.signal,
             l.frequency,

@@ -13,4 +13,6 @@ pub use model::{
     CrackContact, DynamicModel, EndTorques, Inputs, Kinematics, ModelError, Probe, Stiffness,
 };
 pub use outputs::{evaluate_outputs, output_specs, OutputInputs, OutputSpec};
-pub use simulate::{record, Drive, Recording, RunSpec, Sample, Simulation, SimulationError};
+pub use simulate::{
+    record, resolving_sample_rate, Drive, Recording, RunSpec, Sample, Simulation, SimulationError,
+};

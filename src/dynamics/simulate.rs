@@ -21,8 +21,9 @@ use super::codec::{DecodeError, Decoder, Encoder};
 use super::integrator::{Dopri5, IntegrationError};
 use super::model::{DynamicModel, EndTorques, Inputs, Kinematics, Probe, Stiffness};
 use super::outputs::{evaluate_outputs, OutputInputs};
+use crate::gear::GearSetStiffness;
 use crate::params::{out_of_range, BearingModel, Choice, MeshModel, Params, PARAMETERS};
-use crate::system::SystemError;
+use crate::system::{response_sample_rate, PlanetarySystem, SystemError};
 
 /// Why a simulation failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -1017,6 +1018,15 @@ pub struct RunSpec {
     /// Input speed at the end of the recording [rad/s]; the parameters'
     /// speed for a constant-speed run.
     pub final_speed: f64,
+}
+
+/// The sample rate [Hz] at which a recording of `p` resolves every mode:
+/// [`response_sample_rate`] of its system (the CLI's default, the tests' and
+/// the benchmark's).
+pub fn resolving_sample_rate(p: &Params) -> Result<f64, SimulationError> {
+    let gears = GearSetStiffness::new(p).map_err(|e| SystemError::Invalid(e.to_string()))?;
+    let sys = PlanetarySystem::new(p, &gears)?;
+    response_sample_rate(&sys).map_err(|e| SimulationError::Input(e.to_string()))
 }
 
 /// Runs the parameter set and records every output.

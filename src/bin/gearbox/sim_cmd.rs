@@ -9,12 +9,12 @@ use planetary_gearbox::analysis::{
     amplitude_spectrum, indicators, order_spectrum, peak_near, sideband_energy_ratio, sidebands,
     Spectrum, Window,
 };
-use planetary_gearbox::dynamics::{record, DynamicModel, Recording, RunSpec};
-use planetary_gearbox::gear::{GearSetStiffness, PlanetaryGeometry};
-use planetary_gearbox::params::{CrackedGear, Params};
-use planetary_gearbox::system::{
-    operating_points, response_sample_rate, Bodies, PlanetarySystem, Support,
+use planetary_gearbox::dynamics::{
+    record, resolving_sample_rate, DynamicModel, Recording, RunSpec,
 };
+use planetary_gearbox::gear::PlanetaryGeometry;
+use planetary_gearbox::params::{CrackedGear, Params};
+use planetary_gearbox::system::{operating_points, Bodies, Support};
 use serde_json::{json, Value};
 
 /// The velocities compared with the paper: carrier-frame y of sun and ring
@@ -69,7 +69,9 @@ fn peak_abs(x: &[f64]) -> f64 {
 pub struct SimulateArgs<'a> {
     pub duration: f64,
     pub settle: f64,
-    /// `None`: [`resolving_rate`].
+    /// `None`: [`resolving_sample_rate`], which resolves every mode (the
+    /// peaks, spectra and indicators then describe the vibration, not an
+    /// aliased copy of its top mode).
     pub sample_rate: Option<f64>,
     pub ramp_to_rpm: Option<f64>,
     pub csv: Option<&'a Path>,
@@ -82,7 +84,7 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
         .map_or(p.operating_input_speed, |rpm| rpm * 2.0 * PI / 60.0);
     let sample_rate = match a.sample_rate {
         Some(rate) => rate,
-        None => resolving_rate(p)?,
+        None => resolving_sample_rate(p).map_err(err)?,
     };
     let start = Instant::now();
     let rec = record(
@@ -252,15 +254,6 @@ fn families(f: &Frequencies) -> [SidebandFamily; 6] {
 const PAPER_SETTLE: f64 = 0.3;
 const PAPER_RECORD: f64 = 2.0;
 
-/// The sample rate [Hz] that resolves every mode of the parameter set
-/// ([`response_sample_rate`]): its peaks, spectra and indicators then
-/// describe the vibration, not an aliased copy of its top mode.
-pub fn resolving_rate(p: &Params) -> Result<f64, String> {
-    let gears = GearSetStiffness::new(p).map_err(err)?;
-    let sys = PlanetarySystem::new(p, &gears).map_err(err)?;
-    response_sample_rate(&sys).map_err(err)
-}
-
 fn run_case(p: &Params, f: &Frequencies, sample_rate: f64) -> Result<Case, String> {
     let rec = record(
         p,
@@ -337,7 +330,7 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
     let f = frequencies(p)?;
     // One rate for both cases, the healthy set's (the crack moves the mean
     // mesh stiffness, hence the top mode, by far less than the rounding).
-    let sample_rate = resolving_rate(&healthy)?;
+    let sample_rate = resolving_sample_rate(&healthy).map_err(err)?;
     let start = Instant::now();
     let h = run_case(&healthy, &f, sample_rate)?;
     let c = run_case(&cracked, &f, sample_rate)?;
