@@ -14,7 +14,7 @@ cargo clippy --workspace --all-targets -- -D warnings
 echo "== cargo build --release"
 cargo build --release --workspace
 echo "== cargo test"
-cargo test --workspace
+cargo test --workspace --release
 echo "== FMU"
 cargo run --release -q -p fmu_build
 cargo run --release -q -p fmu_build -- --ports torque

@@ -13,8 +13,15 @@ use planetary_gearbox::analysis::{amplitude_spectrum, peak_near, Window};
 use planetary_gearbox::dynamics::{record, resolving_sample_rate, Recording, RunSpec};
 use planetary_gearbox::params::Params;
 use rustfft::{num_complex::Complex, FftPlanner};
+use std::sync::OnceLock;
 
 const BAND_HZ: f64 = 10_000.0;
+
+/// The in-band error per unit tolerance (README, "Tolerance"), and the factor
+/// it stays within either way over tolerances 1e-7 … 1e-5 (measured: 1956,
+/// 2891 and 3059 at 1e-5, 1e-6 and 1e-7; 3000 at 1e-4).
+const IN_BAND_PER_TOLERANCE: f64 = 2500.0;
+const SPREAD: f64 = 1.6;
 
 /// The outputs compared: the paper's velocities, the housing sensor, a mesh force.
 const OUTPUTS: [&str; 5] = [
@@ -24,6 +31,20 @@ const OUTPUTS: [&str; 5] = [
     "sensor.acceleration",
     "mesh.sun_planet[1].force",
 ];
+
+/// The reference: the defaults at tolerance 1e-9, run once for every test.
+fn reference() -> &'static (Recording, f64) {
+    static REFERENCE: OnceLock<(Recording, f64)> = OnceLock::new();
+    REFERENCE.get_or_init(|| {
+        run(&Params {
+            simulation_tolerance: 1e-9,
+            ..Params::default()
+        })
+    })
+}
+
+/// f_m = z_s z_r/(z_s + z_r) f_s of the defaults, written out: 28·71/99 · 1000/60 [Hz].
+const MESH_HZ: f64 = 28.0 * 71.0 / 99.0 * 1000.0 / 60.0;
 
 fn run(p: &Params) -> (Recording, f64) {
     let rate = resolving_sample_rate(p).unwrap();
@@ -96,15 +117,10 @@ fn in_band_errors(
 #[test]
 fn at_the_default_tolerance_the_in_band_lines_and_peaks_are_within_one_percent_of_the_reference() {
     let p = Params::default();
-    let reference = run(&Params {
-        simulation_tolerance: 1e-9,
-        ..p.clone()
-    });
+    let reference = reference();
     let default = run(&p);
     assert_eq!(reference.1, default.1, "one sample rate for both");
-    // f_m = z_s z_r/(z_s + z_r) f_s, written out: 28·71/99 · 1000/60.
-    let mesh_hz = 28.0 * 71.0 / 99.0 * 1000.0 / 60.0;
-    for (name, line, peak) in in_band_errors(&reference, &default, mesh_hz) {
+    for (name, line, peak) in in_band_errors(reference, &default, MESH_HZ) {
         println!(
             "tolerance {:e}: {name:<26} worst in-band line {:.3} %, band-limited peak {:.4} %",
             p.simulation_tolerance,
@@ -120,6 +136,40 @@ fn at_the_default_tolerance_the_in_band_lines_and_peaks_are_within_one_percent_o
             peak < 0.01,
             "{name}: the band-limited peak is {:.2} % off",
             100.0 * peak
+        );
+    }
+}
+
+/// The worst in-band error (lines and band-limited peaks of every output)
+/// at `tolerance`, against the reference.
+fn worst_in_band_error(tolerance: f64) -> f64 {
+    let run = run(&Params {
+        simulation_tolerance: tolerance,
+        ..Params::default()
+    });
+    in_band_errors(reference(), &run, MESH_HZ)
+        .into_iter()
+        .map(|(_, line, peak)| line.max(peak))
+        .fold(0.0, f64::max)
+}
+
+/// What the tolerance means: the in-band error is proportional to it, about
+/// `IN_BAND_PER_TOLERANCE` times it, over the range a user would ask for
+/// (README, "Tolerance"). An integrator that did not follow the tolerance, or
+/// followed it at another order (error ∝ τ^(3/4) moves the factor ×3.2 over
+/// the two decades, more than the band's ×2.56), leaves the band.
+#[test]
+fn the_in_band_error_follows_the_tolerance() {
+    for tolerance in [1e-5, 1e-6, 1e-7] {
+        let error = worst_in_band_error(tolerance);
+        let factor = error / tolerance;
+        println!(
+            "tolerance {tolerance:e}: worst in-band error {:.4} %, {factor:.0} × the tolerance",
+            100.0 * error
+        );
+        assert!(
+            (IN_BAND_PER_TOLERANCE / SPREAD..=IN_BAND_PER_TOLERANCE * SPREAD).contains(&factor),
+            "tolerance {tolerance:e}: the in-band error {error:e} is {factor:.0} × the tolerance"
         );
     }
 }

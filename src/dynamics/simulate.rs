@@ -482,7 +482,7 @@ impl Simulation {
                 atol.push(p.simulation_tolerance * t.abs().max(scale / r_s));
             }
         }
-        debug_assert_eq!(y.len(), 2 * n + drive.extra_states());
+        assert_eq!(y.len(), 2 * n + drive.extra_states());
         // A step never spans more than a tenth of a mesh cycle: at the start
         // speed, or, with a free rotation, at the top of the speed range.
         let top = if drive == Drive::Prescribed {
