@@ -28,9 +28,9 @@ rust_rate=""
 echo "== cargo bench --bench simulate" >&2
 if [ -f benches/simulate.rs ] && grep -q '^name = "simulate"' Cargo.toml; then
   if bench_out="$(cargo bench --quiet --bench simulate)"; then
-    rust_line="$(printf '%s\n' "$bench_out" | grep '^rust:' | tail -n 1 || true)"
+    printf '%s\n' "$bench_out" | grep '^rust:' || true
+    rust_line="$(printf '%s\n' "$bench_out" | grep '^rust: sim_s_per_wall_s=' | tail -n 1 || true)"
     if [ -n "$rust_line" ]; then
-      echo "$rust_line"
       rust_rate="$(printf '%s\n' "$rust_line" | sed -n 's/.*sim_s_per_wall_s=\([-+0-9.eE]*\).*/\1/p')"
     else
       echo "rust: the simulate bench printed no 'rust:' line"

@@ -103,7 +103,7 @@ def cmd_bench(args):
     each into a fresh table; cases per minute from the first submit to the last row
     (cluster start-up excluded, reported apart)."""
     timing = _timing(args)
-    per_angle = max(1, args.cases // 3)
+    per_angle = max(1, -(-args.cases // 3))  # enough depths per angle for --cases, then cut
     case_list = cases_mod.crack_map(depths=per_angle, torques=(30.0,), **timing)[: args.cases]
     results = []
     for n in [int(x) for x in args.workers_list.split(",")]:

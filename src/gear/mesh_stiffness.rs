@@ -293,9 +293,25 @@ impl MeshStiffness {
     }
 
     fn stiffness(&self, flank: Flank, drive_position: f64) -> f64 {
-        self.pairs(flank, drive_position)
-            .map(|pair| self.table_for(flank, &pair).at(pair.progress))
-            .sum()
+        match &self.cracked {
+            Some(c) if c.flanks.include(flank) => self
+                .pairs(flank, drive_position)
+                .map(|pair| self.table_for(flank, &pair).at(pair.progress))
+                .sum(),
+            // Every pair healthy: the same sum without numbering the teeth
+            // (two integer remainders per pair, a tenth of an evaluation of
+            // the equations of motion).
+            _ => {
+                let position = self.flank_position(flank, drive_position);
+                let frac = position - position.floor();
+                let eps = self.contact_ratio();
+                (0..)
+                    .map(|j| frac + f64::from(j))
+                    .take_while(|&progress| progress <= eps)
+                    .map(|progress| self.healthy.at(progress))
+                    .sum()
+            }
+        }
     }
 
     fn table_for(&self, flank: Flank, pair: &ToothPair) -> &PairTable {
