@@ -357,3 +357,40 @@ fn a_crack_the_constant_mesh_model_cannot_represent_is_named_in_a_note() {
     let cracked = run(&with(CrackedGear::Sun, 1.8e-3, &constant));
     assert_eq!(healthy.series, cracked.series);
 }
+
+/// Communication points with held inputs keep the solver's first-same-as-last
+/// stage (the right-hand side there is the one the last step ended with):
+/// the run in 1e-4 s pieces agrees with the same pieces restarting the stage
+/// (`invalidate`) to round-off, with one evaluation less per piece. When the
+/// torque changes at each point the stage is recomputed, so both runs are one
+/// and the same, evaluation for evaluation; a stage kept across that change
+/// would be the old torque's and would move the state far beyond round-off.
+#[test]
+fn held_inputs_keep_the_first_stage_across_communication_points() {
+    let p = Params::default();
+    let pieces = 50;
+    let run = |restart: bool, torque: &dyn Fn(usize) -> f64| {
+        let mut sim = Simulation::new(&p).unwrap();
+        for k in 0..pieces {
+            if restart {
+                sim.solver.invalidate();
+            }
+            let t = (k + 1) as f64 * 1e-4;
+            sim.advance(t, p.operating_input_speed, torque(k), &[], None, |_| {})
+                .unwrap();
+        }
+        (sim.solver.y.clone(), sim.solver.stats[2])
+    };
+    let scale = |y: &[f64]| y.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let held = |_: usize| p.operating_input_torque;
+    let ((kept, kept_evals), (restarted, restarted_evals)) = (run(false, &held), run(true, &held));
+    let gap = kept
+        .iter()
+        .zip(&restarted)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(gap <= 1e-9 * scale(&restarted), "{gap:e}");
+    assert_eq!(kept_evals + pieces as u64 - 1, restarted_evals);
+    let stepped = |k: usize| p.operating_input_torque + (k % 2) as f64;
+    let (a, b) = (run(false, &stepped), run(true, &stepped));
+    assert_eq!(a, b, "a changed input must restart the stage");
+}

@@ -701,6 +701,12 @@ impl Simulation {
             }
             return Ok(());
         }
+        // Held inputs, the last advance's as well, and the solver at its end:
+        // the right-hand side is the one the last step ended with, so its
+        // first-same-as-last stage stays valid across the communication point.
+        let held = self.segment.start == self.segment.end
+            && self.segment.end == inputs
+            && self.segment.t1 == t0;
         let angle0 = self.path(t0).at(t0).angle;
         self.segment = Segment {
             t0,
@@ -709,7 +715,9 @@ impl Simulation {
             t1: t_end,
             end: inputs,
         };
-        self.solver.invalidate();
+        if !held {
+            self.solver.invalidate();
+        }
         let mut next_sample = 0;
         let evaluations_at_start = self.solver.stats[2];
         while self.solver.t < t_end {
