@@ -33,7 +33,7 @@ if [ -f benches/simulate.rs ] && grep -q '^name = "simulate"' Cargo.toml; then
     if [ -n "$rust_line" ]; then
       rust_rate="$(printf '%s\n' "$rust_line" | sed -n 's/.*sim_s_per_wall_s=\([-+0-9.eE]*\).*/\1/p')"
     else
-      echo "rust: the simulate bench printed no 'rust:' line"
+      echo "rust: the simulate bench printed no 'rust: sim_s_per_wall_s=' line"
     fi
   else
     echo "rust: cargo bench --bench simulate failed (see above); no Rust figure"
