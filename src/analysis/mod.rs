@@ -61,7 +61,7 @@ pub use condition::{
 };
 pub use error::AnalysisError;
 pub use peak::{find_peak, peak_near, Peak};
-pub use sampling::{resolving_sample_rate, SAMPLES_PER_PERIOD};
+pub use sampling::{folded_harmonics, resolving_sample_rate, SAMPLES_PER_PERIOD};
 pub use sideband::{sideband_energy_ratio, sidebands, Sideband, ROUND_OFF_FLOOR};
 pub use spectrum::{amplitude_spectrum, Spectrum};
 pub use stats::{crest_factor, kurtosis, peak, rms};

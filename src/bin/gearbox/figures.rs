@@ -15,7 +15,7 @@
 
 use std::path::Path;
 
-use planetary_gearbox::analysis::Spectrum;
+use planetary_gearbox::analysis::{folded_harmonics, Spectrum};
 use plotters::coord::ranged1d::Ranged;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -30,6 +30,10 @@ const DIFFERENCE: RGBColor = RGBColor(148, 103, 189);
 const CONTACT: RGBColor = RGBColor(255, 127, 14);
 const CONTACT_TEXT: RGBColor = RGBColor(190, 85, 0);
 const MESH: RGBColor = RGBColor(23, 160, 180);
+/// Aliases: a grey, so no family's colour is taken and nothing reads as data.
+const ALIAS: RGBColor = RGBColor(90, 90, 90);
+/// Multiples of the sample rate whose folded mesh harmonics are marked.
+const ALIAS_FOLDS: u32 = 2;
 /// Side-band families as the report names them, with their colours.
 const FAMILY_COLOURS: [(&str, RGBColor); 6] = [
     ("bearing", RGBColor(230, 110, 0)),
@@ -378,11 +382,15 @@ pub fn velocity_figure(
 /// within `orders` + ½ of the second widest spacing; each side band found is
 /// labelled with its family's symbol and its order, the families explained
 /// under the title (the same for every panel: no legend covers the data).
+/// The mesh harmonics beyond Nyquist that the `sample_rate_hz` samples fold
+/// into a panel (from the first [`ALIAS_FOLDS`] multiples of the rate) are
+/// marked An, n the harmonic: lines of the sampling, not of the gearbox.
 pub fn spectrum_figure(
     path: &Path,
     title: &str,
     mesh_hz: f64,
     orders: u32,
+    sample_rate_hz: f64,
     panels: &[SpectrumPanel],
 ) -> Result<Layout, String> {
     register_font()?;
@@ -391,10 +399,14 @@ pub fn spectrum_figure(
     root.fill(&WHITE).map_err(drawing)?;
     let mut root = root.titled(title, (FONT, 17)).map_err(drawing)?;
     let families = panels.first().map_or(&[][..], |p| &p.families[..]);
-    let key: Vec<String> = families
+    let mut key: Vec<String> = families
         .iter()
         .map(|f| format!("{}: Δ = {:.2} Hz, {}", f.symbol, f.spacing_hz, f.meaning))
         .collect();
+    key.push(format!(
+        "A: n·f_m folded by the {:.0} kHz samples (an alias)",
+        sample_rate_hz / 1000.0
+    ));
     for line in key.chunks(3) {
         root = root
             .titled(&line.join(";    "), (FONT, 13))
@@ -438,7 +450,7 @@ pub fn spectrum_figure(
             plot_areas.push(spectrum_panel(
                 cell,
                 &caption,
-                mesh_hz,
+                (mesh_hz, sample_rate_hz),
                 (f0, f1),
                 panel,
                 &shown,
@@ -452,7 +464,7 @@ pub fn spectrum_figure(
 fn spectrum_panel(
     area: &DrawingArea<BitMapBackend<'_>, Shift>,
     caption: &str,
-    mesh_hz: f64,
+    (mesh_hz, sample_rate_hz): (f64, f64),
     (f0, f1): (f64, f64),
     panel: &SpectrumPanel,
     families: &[&Family],
@@ -533,6 +545,31 @@ fn spectrum_panel(
             )?;
             placed.push(boxed);
         }
+    }
+    // The aliases: a tick above the spectrum there and the harmonic's number.
+    let aliases = folded_harmonics(mesh_hz, sample_rate_hz, ALIAS_FOLDS, (f0, f1))
+        .map_err(|e| e.to_string())?;
+    let style = TextStyle::from((FONT, 11).into_font()).color(&ALIAS);
+    let resolution = s.resolution_hz();
+    for (n, f) in aliases {
+        let a = points
+            .iter()
+            .filter(|(fr, _)| (fr - f).abs() <= resolution)
+            .fold(lo, |m, p| m.max(p.1));
+        for tick in clip_log(&[(f, a * 1.3), (f, a * 3.0)], (f0, f1), (lo, hi)) {
+            chart
+                .draw_series([PathElement::new(tick, ALIAS)])
+                .map_err(drawing)?;
+        }
+        let boxed = draw_label(
+            &mut chart,
+            &format!("A{n}"),
+            (f, (a * 3.0).min(hi)),
+            |(w, h)| (-(w as i32) / 2, -(h as i32) - 1),
+            &style,
+            &placed,
+        )?;
+        placed.push(boxed);
     }
     Ok(plot_area(&chart))
 }

@@ -452,7 +452,10 @@ fn write_paper_files(
         }
         write(&format!("paper_{label}_spectrum.csv"), s)?;
     }
-    write_paper_figures(dir, f, cracked, h, c)
+    let sample_rate = report["sample_rate_hz"]
+        .as_f64()
+        .ok_or("the report has no sample rate")?;
+    write_paper_figures(dir, f, (cracked, sample_rate), h, c)
 }
 
 /// paper_velocity.png (Figures 6–8), paper_spectrum.png (Figures 9–10) and
@@ -462,7 +465,7 @@ fn write_paper_files(
 fn write_paper_figures(
     dir: &Path,
     f: &Frequencies,
-    cracked: &Params,
+    (cracked, sample_rate): (&Params, f64),
     h: &Case,
     c: &Case,
 ) -> Result<(), String> {
@@ -531,7 +534,14 @@ fn write_paper_figures(
                 })
                 .collect(),
         });
-        let drawn = spectrum_figure(&dir.join(file), title, f.mesh, SIDEBAND_ORDERS, &panels)?;
+        let drawn = spectrum_figure(
+            &dir.join(file),
+            title,
+            f.mesh,
+            SIDEBAND_ORDERS,
+            sample_rate,
+            &panels,
+        )?;
         layout.insert(file.into(), drawn.to_json());
     }
     let path = dir.join("figures.json");
