@@ -528,21 +528,9 @@ fn spectrum_panel(
             if !(f0..=f1).contains(&f) || a <= 0.0 {
                 continue;
             }
-            for tick in clip_log(&[(f, a * 1.3), (f, a * 3.0)], (f0, f1), (lo, hi)) {
-                chart
-                    .draw_series([PathElement::new(tick, colour)])
-                    .map_err(drawing)?;
-            }
             let sign = if order < 0 { "−" } else { "+" };
             let text = format!("{}{sign}{}", fam.symbol, order.abs());
-            let boxed = draw_label(
-                &mut chart,
-                &text,
-                (f, (a * 3.0).min(hi)),
-                |(w, h)| (-(w as i32) / 2, -(h as i32) - 1),
-                &style,
-                &placed,
-            )?;
+            let boxed = mark_line(&mut chart, (f, a), &text, (&style, colour), &placed)?;
             placed.push(boxed);
         }
     }
@@ -556,22 +544,46 @@ fn spectrum_panel(
             .iter()
             .filter(|(fr, _)| (fr - f).abs() <= resolution)
             .fold(lo, |m, p| m.max(p.1));
-        for tick in clip_log(&[(f, a * 1.3), (f, a * 3.0)], (f0, f1), (lo, hi)) {
-            chart
-                .draw_series([PathElement::new(tick, ALIAS)])
-                .map_err(drawing)?;
-        }
-        let boxed = draw_label(
+        let boxed = mark_line(
             &mut chart,
+            (f, a),
             &format!("A{n}"),
-            (f, (a * 3.0).min(hi)),
-            |(w, h)| (-(w as i32) / 2, -(h as i32) - 1),
-            &style,
+            (&style, ALIAS),
             &placed,
         )?;
         placed.push(boxed);
     }
     Ok(plot_area(&chart))
+}
+
+/// Marks the spectral line `(f, a)` of a log-scale spectrum panel: a tick in
+/// `colour` above it and `text` above that, lifted off the labels `placed`
+/// already; returns the label's box.
+fn mark_line<Y: Ranged<ValueType = f64>>(
+    chart: &mut Chart<'_, '_, Y>,
+    (f, a): Point,
+    text: &str,
+    (style, colour): (&TextStyle, RGBColor),
+    placed: &[PlotArea],
+) -> Result<PlotArea, String> {
+    let (x, y) = (chart.x_range(), chart.y_range());
+    for tick in clip_log(
+        &[(f, a * 1.3), (f, a * 3.0)],
+        (x.start, x.end),
+        (y.start, y.end),
+    ) {
+        chart
+            .draw_series([PathElement::new(tick, colour)])
+            .map_err(drawing)?;
+    }
+    draw_label(
+        chart,
+        text,
+        (f, (a * 3.0).min(y.end)),
+        |(w, h)| (-(w as i32) / 2, -(h as i32) - 1),
+        style,
+        placed,
+    )
 }
 
 #[cfg(test)]
