@@ -129,19 +129,15 @@ fn harmonic_torque_response_matches_the_modal_solution() {
     }
 }
 
-/// The rate resolving every mode of `p` (the top one folds onto the mesh
-/// harmonics' neighbourhood in 20 kHz samples).
-fn resolving(p: &Params) -> f64 {
-    resolving_sample_rate(p).unwrap()
-}
-
 fn paper_run(p: &Params, duration: f64) -> planetary_gearbox::dynamics::Recording {
     record(
         p,
         &RunSpec {
             settle: 0.2,
             duration,
-            sample_rate: resolving(p),
+            // The rate resolving every mode (the top one folds onto the mesh
+            // harmonics' neighbourhood in 20 kHz samples).
+            sample_rate: resolving_sample_rate(p).unwrap(),
             final_speed: p.operating_input_speed,
         },
     )
@@ -176,7 +172,7 @@ fn spectrum_peaks_at_the_mesh_frequency_of_the_kinematics() {
     let p = Params::default();
     let rec = paper_run(&p, 1.0);
     let x = rec.series("sun.rotating.vy").unwrap();
-    let spec = amplitude_spectrum(x, resolving(&p), Window::Hann).unwrap();
+    let spec = amplitude_spectrum(x, resolving_sample_rate(&p).unwrap(), Window::Hann).unwrap();
     // f_m = z_s z_r/(z_s + z_r) f_s, written out: 28·71/99 · 1000/60.
     let fm = 28.0 * 71.0 / 99.0 * 1000.0 / 60.0;
     let (f, a) = peak_near(&spec, fm, 5.0).unwrap();
@@ -209,7 +205,7 @@ fn sun_crack_adds_side_bands_spaced_at_the_planet_count_times_the_relative_sun_f
         .zip(c.series("output_torque").unwrap())
         .map(|(a, b)| b - a)
         .collect();
-    let spec = amplitude_spectrum(&diff, resolving(&p), Window::Hann).unwrap();
+    let spec = amplitude_spectrum(&diff, resolving_sample_rate(&p).unwrap(), Window::Hann).unwrap();
     let fs = 1000.0 / 60.0;
     let fc = fs * 28.0 / 99.0;
     let spacing = 3.0 * (fs - fc);

@@ -17,7 +17,10 @@ use std::sync::OnceLock;
 
 const BAND_HZ: f64 = 10_000.0;
 
-/// The in-band error per unit tolerance (README, "Tolerance"), and the factor
+/// f_m = z_s z_r/(z_s + z_r) f_s of the defaults, written out: 28·71/99 · 1000/60 [Hz].
+const MESH_HZ: f64 = 28.0 * 71.0 / 99.0 * 1000.0 / 60.0;
+
+/// The in-band error per unit tolerance (README, Benchmarks: in-band accuracy), and the factor
 /// it stays within either way over tolerances 1e-7 … 1e-5 (measured: 1956,
 /// 2891 and 3059 at 1e-5, 1e-6 and 1e-7; 3000 at 1e-4).
 const IN_BAND_PER_TOLERANCE: f64 = 2500.0;
@@ -43,9 +46,6 @@ fn reference() -> &'static (Recording, f64) {
     })
 }
 
-/// f_m = z_s z_r/(z_s + z_r) f_s of the defaults, written out: 28·71/99 · 1000/60 [Hz].
-const MESH_HZ: f64 = 28.0 * 71.0 / 99.0 * 1000.0 / 60.0;
-
 fn run(p: &Params) -> (Recording, f64) {
     let rate = resolving_sample_rate(p).unwrap();
     let spec = RunSpec {
@@ -58,10 +58,10 @@ fn run(p: &Params) -> (Recording, f64) {
 }
 
 /// Amplitudes of the mesh harmonics below the band.
-fn mesh_lines(x: &[f64], rate: f64, mesh_hz: f64) -> Vec<f64> {
+fn mesh_lines(x: &[f64], rate: f64) -> Vec<f64> {
     let spectrum = amplitude_spectrum(x, rate, Window::Hann).unwrap();
     (1..)
-        .map(|n| f64::from(n) * mesh_hz)
+        .map(|n| f64::from(n) * MESH_HZ)
         .take_while(|&f| f < BAND_HZ)
         .map(|f| peak_near(&spectrum, f, 2.0).map_or(0.0, |(_, a)| a))
         .collect()
@@ -85,11 +85,7 @@ fn band_limited_peak(x: &[f64], rate: f64) -> f64 {
 
 /// The worst relative error of the in-band lines and of the band-limited peak of
 /// each output, `run` against `reference`.
-fn in_band_errors(
-    reference: &(Recording, f64),
-    run: &(Recording, f64),
-    mesh_hz: f64,
-) -> Vec<(String, f64, f64)> {
+fn in_band_errors(reference: &(Recording, f64), run: &(Recording, f64)) -> Vec<(String, f64, f64)> {
     OUTPUTS
         .iter()
         .map(|&name| {
@@ -97,10 +93,7 @@ fn in_band_errors(
                 reference.0.series(name).unwrap(),
                 run.0.series(name).unwrap(),
             );
-            let (l_ref, l) = (
-                mesh_lines(x_ref, reference.1, mesh_hz),
-                mesh_lines(x, run.1, mesh_hz),
-            );
+            let (l_ref, l) = (mesh_lines(x_ref, reference.1), mesh_lines(x, run.1));
             let strongest = l_ref.iter().fold(0.0f64, |m, &a| m.max(a));
             let line_error = l_ref
                 .iter()
@@ -120,7 +113,7 @@ fn at_the_default_tolerance_the_in_band_lines_and_peaks_are_within_one_percent_o
     let reference = reference();
     let default = run(&p);
     assert_eq!(reference.1, default.1, "one sample rate for both");
-    for (name, line, peak) in in_band_errors(reference, &default, MESH_HZ) {
+    for (name, line, peak) in in_band_errors(reference, &default) {
         println!(
             "tolerance {:e}: {name:<26} worst in-band line {:.3} %, band-limited peak {:.4} %",
             p.simulation_tolerance,
@@ -147,7 +140,7 @@ fn worst_in_band_error(tolerance: f64) -> f64 {
         simulation_tolerance: tolerance,
         ..Params::default()
     });
-    in_band_errors(reference(), &run, MESH_HZ)
+    in_band_errors(reference(), &run)
         .into_iter()
         .map(|(_, line, peak)| line.max(peak))
         .fold(0.0, f64::max)
@@ -155,7 +148,7 @@ fn worst_in_band_error(tolerance: f64) -> f64 {
 
 /// What the tolerance means: the in-band error is proportional to it, about
 /// `IN_BAND_PER_TOLERANCE` times it, over the range a user would ask for
-/// (README, "Tolerance"). An integrator that did not follow the tolerance, or
+/// (README, Benchmarks: in-band accuracy). An integrator that did not follow the tolerance, or
 /// followed it at another order (error ∝ τ^(3/4) moves the factor ×3.2 over
 /// the two decades, more than the band's ×2.56), leaves the band.
 #[test]

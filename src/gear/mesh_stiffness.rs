@@ -252,27 +252,39 @@ impl MeshStiffness {
     /// coast flank.
     pub fn pairs(&self, flank: Flank, drive_position: f64) -> impl Iterator<Item = ToothPair> {
         let (z1, z2) = (i64::from(self.driver_teeth), i64::from(self.driven_teeth));
-        let eps = self.contact_ratio();
-        let position = self.flank_position(flank, drive_position);
-        let n = position.floor();
-        let frac = position - n;
-        let n = n as i64;
+        let (n, progress) = self.in_contact(flank, drive_position);
         // Pair j of the flank is at progress frac + j and holds driver tooth
         // k: drive p − k = frac + j, coast C − p + k = frac + j.
         let (sense, driven_offset) = match flank {
             Flank::Drive => (1, 0),
             Flank::Coast => (-1, 1),
         };
-        (0..)
-            .map(move |j| {
-                let k = sense * (n - j);
-                ToothPair {
-                    driver_tooth: k.rem_euclid(z1) as u32,
-                    driven_tooth: (k + driven_offset).rem_euclid(z2) as u32,
-                    progress: frac + j as f64,
-                }
-            })
-            .take_while(move |pair| pair.progress <= eps)
+        progress.map(move |(j, progress)| {
+            let k = sense * (n - j);
+            ToothPair {
+                driver_tooth: k.rem_euclid(z1) as u32,
+                driven_tooth: (k + driven_offset).rem_euclid(z2) as u32,
+                progress,
+            }
+        })
+    }
+
+    /// The pairs in contact on `flank` at drive position `drive_position`
+    /// [mesh cycles] without their teeth: ⌊p⌋ of the flank's position p, and
+    /// each pair's index j with its progress frac(p) + j [base pitches].
+    fn in_contact(
+        &self,
+        flank: Flank,
+        drive_position: f64,
+    ) -> (i64, impl Iterator<Item = (i64, f64)>) {
+        let eps = self.contact_ratio();
+        let position = self.flank_position(flank, drive_position);
+        let n = position.floor();
+        let frac = position - n;
+        let progress = (0..)
+            .map(move |j| (j, frac + j as f64))
+            .take_while(move |&(_, progress)| progress <= eps);
+        (n as i64, progress)
     }
 
     /// Drive positions within a cycle, in [0, 1), where a pair of `flank`
@@ -301,16 +313,11 @@ impl MeshStiffness {
             // Every pair healthy: the same sum without numbering the teeth
             // (two integer remainders per pair, a tenth of an evaluation of
             // the equations of motion).
-            _ => {
-                let position = self.flank_position(flank, drive_position);
-                let frac = position - position.floor();
-                let eps = self.contact_ratio();
-                (0..)
-                    .map(|j| frac + f64::from(j))
-                    .take_while(|&progress| progress <= eps)
-                    .map(|progress| self.healthy.at(progress))
-                    .sum()
-            }
+            _ => self
+                .in_contact(flank, drive_position)
+                .1
+                .map(|(_, progress)| self.healthy.at(progress))
+                .sum(),
         }
     }
 

@@ -15,7 +15,7 @@
 
 use std::path::Path;
 
-use planetary_gearbox::analysis::{folded_harmonics, Spectrum};
+use planetary_gearbox::analysis::{folded_harmonics, peak_near, Spectrum};
 use plotters::coord::ranged1d::Ranged;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -34,6 +34,8 @@ const MESH: RGBColor = RGBColor(23, 160, 180);
 const ALIAS: RGBColor = RGBColor(90, 90, 90);
 /// Multiples of the sample rate whose folded mesh harmonics are marked.
 const ALIAS_FOLDS: u32 = 2;
+/// An alias is marked where its line reaches this times the panel's median.
+const ALIAS_ABOVE_FLOOR: f64 = 10.0;
 /// Side-band families as the report names them, with their colours.
 const FAMILY_COLOURS: [(&str, RGBColor); 6] = [
     ("bearing", RGBColor(230, 110, 0)),
@@ -384,7 +386,8 @@ pub fn velocity_figure(
 /// under the title (the same for every panel: no legend covers the data).
 /// The mesh harmonics beyond Nyquist that the `sample_rate_hz` samples fold
 /// into a panel (from the first [`ALIAS_FOLDS`] multiples of the rate) are
-/// marked An, n the harmonic: lines of the sampling, not of the gearbox.
+/// marked An, n the harmonic, where their line stands a decade above the
+/// panel's median: lines of the sampling, not of the gearbox.
 pub fn spectrum_figure(
     path: &Path,
     title: &str,
@@ -404,7 +407,7 @@ pub fn spectrum_figure(
         .map(|f| format!("{}: Δ = {:.2} Hz, {}", f.symbol, f.spacing_hz, f.meaning))
         .collect();
     key.push(format!(
-        "A: n·f_m folded by the {:.0} kHz samples (an alias)",
+        "A: n·f_m folded by the {:.0} kHz samples (an alias; marked a decade above the median)",
         sample_rate_hz / 1000.0
     ));
     for line in key.chunks(3) {
@@ -534,16 +537,26 @@ fn spectrum_panel(
             placed.push(boxed);
         }
     }
-    // The aliases: a tick above the spectrum there and the harmonic's number.
+    // The aliases whose line stands a decade above the panel's median (a
+    // label in the floor would be lost in the curve): a tick above the line
+    // and the harmonic's number.
+    let mut shown: Vec<f64> = points
+        .iter()
+        .filter(|(f, _)| (f0..=f1).contains(f))
+        .map(|p| p.1)
+        .collect();
+    shown.sort_by(f64::total_cmp);
+    let floor = shown.get(shown.len() / 2).copied().unwrap_or(lo);
     let aliases = folded_harmonics(mesh_hz, sample_rate_hz, ALIAS_FOLDS, (f0, f1))
         .map_err(|e| e.to_string())?;
     let style = TextStyle::from((FONT, 11).into_font()).color(&ALIAS);
-    let resolution = s.resolution_hz();
     for (n, f) in aliases {
-        let a = points
-            .iter()
-            .filter(|(fr, _)| (fr - f).abs() <= resolution)
-            .fold(lo, |m, p| m.max(p.1));
+        let Some((_, a)) = peak_near(s, f, s.resolution_hz()) else {
+            continue;
+        };
+        if a < ALIAS_ABOVE_FLOOR * floor {
+            continue;
+        }
         let boxed = mark_line(
             &mut chart,
             (f, a),

@@ -365,7 +365,7 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
         "wall_time_s": wall,
     });
     if let Some(dir) = out {
-        write_paper_files(dir, &report, &f, &cracked, [&h, &c])?;
+        write_paper_files(dir, &report, &f, sample_rate, &cracked, [&h, &c])?;
     }
     if json_out {
         return Ok(format!("{report}\n"));
@@ -416,6 +416,7 @@ fn write_paper_files(
     dir: &Path,
     report: &Value,
     f: &Frequencies,
+    sample_rate: f64,
     cracked: &Params,
     [h, c]: [&Case; 2],
 ) -> Result<(), String> {
@@ -452,10 +453,7 @@ fn write_paper_files(
         }
         write(&format!("paper_{label}_spectrum.csv"), s)?;
     }
-    let sample_rate = report["sample_rate_hz"]
-        .as_f64()
-        .ok_or("the report has no sample rate")?;
-    write_paper_figures(dir, f, (cracked, sample_rate), h, c)
+    write_paper_figures(dir, f, sample_rate, cracked, h, c)
 }
 
 /// paper_velocity.png (Figures 6–8), paper_spectrum.png (Figures 9–10) and
@@ -465,7 +463,8 @@ fn write_paper_files(
 fn write_paper_figures(
     dir: &Path,
     f: &Frequencies,
-    (cracked, sample_rate): (&Params, f64),
+    sample_rate: f64,
+    cracked: &Params,
     h: &Case,
     c: &Case,
 ) -> Result<(), String> {
