@@ -144,11 +144,18 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
     Ok(s)
 }
 
+/// Samples per revolution per mesh order in the order spectrum: twice the
+/// four mesh harmonics it shows.
+const ORDER_SAMPLES_PER_MESH_ORDER: usize = 8;
+
 fn rms(x: &[f64]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt()
 }
 
-/// Order spectrum of the sensor signal over the carrier angle (run-ups).
+/// Order spectrum of the sensor signal over the carrier angle (run-ups),
+/// resampled at [`ORDER_SAMPLES_PER_MESH_ORDER`] times the mesh order per
+/// revolution (to a power of two), so that its first four mesh harmonics
+/// lie below the resampled signal's Nyquist order.
 fn order_tracked(p: &Params, rec: &Recording) -> Result<Value, String> {
     let g = PlanetaryGeometry::new(p).map_err(err)?;
     let zs = f64::from(g.sun.teeth);
@@ -157,7 +164,8 @@ fn order_tracked(p: &Params, rec: &Recording) -> Result<Value, String> {
     let x = rec
         .series("sensor.acceleration")
         .ok_or("no sensor output")?;
-    let spec = order_spectrum(x, &carrier_angle, 256, Window::Hann).map_err(err)?;
+    let per_revolution = (ORDER_SAMPLES_PER_MESH_ORDER * g.ring.teeth as usize).next_power_of_two();
+    let spec = order_spectrum(x, &carrier_angle, per_revolution, Window::Hann).map_err(err)?;
     Ok(
         json!({"orders_per_carrier_revolution": spec.frequency_hz, "amplitude": spec.amplitude,
               "mesh_order": zr}),
