@@ -30,9 +30,10 @@ fn butterworth(fc: f64, f: f64) -> (f64, f64) {
 }
 
 /// Gain and phase of the filter integrated by the simulation's integrator
-/// with a unit sine at `f` as input, from a least-squares fit of the output
-/// over whole periods once the start has died away.
-fn integrated_response(filter: &AntiAlias, f: f64) -> (f64, f64) {
+/// with a unit sine at `f` as input, from a least-squares fit of what
+/// `read` takes from its states over whole periods once the start has died
+/// away.
+fn integrated_response(filter: &AntiAlias, f: f64, read: impl Fn(&[f64]) -> f64) -> (f64, f64) {
     let w = 2.0 * PI * f;
     let mut f_rhs = |t: f64, y: &[f64], dy: &mut [f64]| filter.derivative((w * t).sin(), y, dy);
     let period = 1.0 / f;
@@ -55,7 +56,7 @@ fn integrated_response(filter: &AntiAlias, f: f64) -> (f64, f64) {
             solver.step(&mut f_rhs, t, false).unwrap();
         }
         solver.interpolate(t, &mut state);
-        let y = AntiAlias::output(&state);
+        let y = read(&state);
         s += y * (w * t).sin();
         c += y * (w * t).cos();
     }
@@ -92,7 +93,7 @@ fn the_integrated_filter_has_the_butterworth_gain_and_phase() {
     let fc = 2000.0;
     let filter = AntiAlias::butterworth(fc);
     for f in [200.0, 1000.0, 1570.0, 2000.0, 3000.0, 5000.0] {
-        let (gain, phase) = integrated_response(&filter, f);
+        let (gain, phase) = integrated_response(&filter, f, AntiAlias::output);
         let (g, p) = butterworth(fc, f);
         assert!(
             (gain / g - 1.0).abs() < 1e-5,
@@ -108,6 +109,34 @@ fn the_integrated_filter_has_the_butterworth_gain_and_phase() {
     // The delay of the passband: the phase slope at low frequency.
     let (_, p) = butterworth(fc, 10.0);
     assert!((-p / (2.0 * PI * 10.0) / filter.group_delay_s() - 1.0).abs() < 1e-4);
+}
+
+/// A velocity and an acceleration read from their displacement's filter
+/// (`AntiAlias::output_derivative`) are the filtered velocity and
+/// acceleration: for the input sin ωt, the gain ω|H| and ω²|H| and the phase
+/// of H advanced by π/2 and π.
+#[test]
+fn derivatives_read_from_the_filter_are_the_filtered_derivatives() {
+    let fc = 2000.0;
+    let filter = AntiAlias::butterworth(fc);
+    for f in [200.0, 1570.0, 3000.0] {
+        let w = 2.0 * PI * f;
+        let (g, p) = butterworth(fc, f);
+        for (order, scale, advance) in [(1, w, PI / 2.0), (2, w * w, PI)] {
+            let read = |z: &[f64]| filter.output_derivative(z, order);
+            let (gain, phase) = integrated_response(&filter, f, read);
+            assert!(
+                (gain / (scale * g) - 1.0).abs() < 1e-5,
+                "{f} Hz, derivative {order}: gain {gain} against {}",
+                scale * g
+            );
+            assert!(
+                wrap(phase - p - advance).abs() < 1e-5,
+                "{f} Hz, derivative {order}: phase {phase} against {}",
+                p + advance
+            );
+        }
+    }
 }
 
 /// The ring's acceleration is dominated by its mount mode near 22.6 kHz,

@@ -8,12 +8,18 @@
 //! motions, the mesh and support forces, the housing sensor: the outputs whose
 //! [`super::OutputSpec::measured`] is true) passes an analog Butterworth
 //! low-pass of order [`ORDER`] whose states are integrated with the equations
-//! of motion, so whatever the sampling reads is band-limited first. The port
+//! of motion, so whatever the sampling reads is band-limited first. A body's
+//! velocities and accelerations are read from its displacements' filters as
+//! their first and second time derivatives ([`AntiAlias::output_derivative`]):
+//! the filter commutes with d/dt, so that is the filtered velocity and
+//! acceleration, and 41 filters serve 77 signals. The port
 //! quantities (torques and speeds), stiffnesses, contact states and ball
 //! counts are read as they are: a master couples through the ports, and a
 //! filter's delay there would enter its loop.
 
 use std::f64::consts::PI;
+
+use super::outputs::Measure;
 
 /// The filter's order: four second-order sections.
 pub const ORDER: usize = 8;
@@ -95,12 +101,16 @@ impl AntiAlias {
         self.damping.iter().sum::<f64>() / self.omega2
     }
 
-    /// Filter states at rest with the input held at `u`: every section's
-    /// output at `u`, its rate 0.
-    pub fn rest(&self, u: f64, z: &mut [f64]) {
-        for pair in z.chunks_exact_mut(2) {
-            pair[0] = u;
-            pair[1] = 0.0;
+    /// Filter states in the steady state of the ramp u + u̇ t at t = 0:
+    /// section k's output lags the input by its delay τ_k = 2 cos θ_k / ω_c
+    /// and every section moves at the rate u̇ (u̇ = 0: at rest at `u`). The
+    /// filtered signal and its rate then start at the ramp's, delayed.
+    pub fn steady(&self, u: f64, rate: f64, z: &mut [f64]) {
+        let mut lag = 0.0;
+        for (pair, d) in z.chunks_exact_mut(2).zip(self.damping) {
+            lag += d / self.omega2;
+            pair[0] = u - rate * lag;
+            pair[1] = rate;
         }
     }
 
@@ -119,6 +129,18 @@ impl AntiAlias {
     /// The filtered signal: the last section's output.
     pub fn output(z: &[f64]) -> f64 {
         z[ORDER - 2]
+    }
+
+    /// The filtered signal's first (`order` 1) or second (2) time
+    /// derivative, from the last section's states: the filter's relative
+    /// degree is [`ORDER`], so both are free of the input and equal the
+    /// filtered derivatives of the input.
+    pub fn output_derivative(&self, z: &[f64], order: usize) -> f64 {
+        let (before, x, v) = (z[ORDER - 4], z[ORDER - 2], z[ORDER - 1]);
+        match order {
+            1 => v,
+            _ => self.omega2 * (before - x) - self.damping[SECTIONS - 1] * v,
+        }
     }
 }
 
@@ -159,6 +181,26 @@ mod tests {
         }
     }
 
+    /// Started in the steady state of a ramp, every section moves with the
+    /// ramp and none accelerates: dz/dt = (u̇, 0) per section, so the filter
+    /// stays on u + u̇ (t − τ) with τ the group delay.
+    #[test]
+    fn the_steady_start_rides_the_ramp_delayed_by_the_group_delay() {
+        let filter = AntiAlias::butterworth(2000.0);
+        let (u, rate) = (3.0e-6, 2.0e-3);
+        let mut z = [0.0; ORDER];
+        filter.steady(u, rate, &mut z);
+        let mut dz = [0.0; ORDER];
+        filter.derivative(u, &z, &mut dz);
+        for pair in dz.chunks_exact(2) {
+            assert!((pair[0] - rate).abs() < 1e-18 && pair[1].abs() < 1e-9 * rate);
+        }
+        let delayed = u - rate * filter.group_delay_s();
+        assert!((AntiAlias::output(&z) - delayed).abs() < 1e-15);
+        assert_eq!(filter.output_derivative(&z, 1), rate);
+        assert!(filter.output_derivative(&z, 2).abs() < 1e-9 * rate);
+    }
+
     #[test]
     fn group_delay_is_the_phase_slope_at_low_frequency() {
         let filter = AntiAlias::butterworth(2000.0);
@@ -172,13 +214,17 @@ mod tests {
     }
 }
 
-/// The measurement chain of a run: one filter per measured output, its
-/// states in the integrator's state after the mechanical ones.
+/// The measurement chain of a run: one filter per filtered output, its
+/// states in the integrator's state after the mechanical ones, and the
+/// outputs read as derivatives of a filtered one.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Chain {
     filter: AntiAlias,
-    /// The measured outputs' indices in the output table.
-    signals: Vec<usize>,
+    /// The filtered outputs' indices in the output table, and of each the
+    /// output that is its first derivative (which starts its filter moving).
+    signals: Vec<(usize, Option<usize>)>,
+    /// Outputs read as a derivative: (output, signal, order).
+    derivatives: Vec<(usize, usize, usize)>,
     /// Where the filter states start in the integrator's state.
     offset: usize,
 }
@@ -191,9 +237,33 @@ impl Chain {
         specs: &[super::OutputSpec],
         offset: usize,
     ) -> Option<Chain> {
-        (p.measurement_cutoff > 0.0).then(|| Chain {
+        if p.measurement_cutoff <= 0.0 {
+            return None;
+        }
+        let filtered: Vec<usize> = (0..specs.len())
+            .filter(|&i| specs[i].measure == Measure::Filtered)
+            .collect();
+        let signal = |base: usize| filtered.iter().position(|&j| j == base);
+        let derivatives: Vec<(usize, usize, usize)> = (0..specs.len())
+            .filter_map(|i| match specs[i].measure {
+                Measure::Derivative { base, order } => Some((i, signal(base)?, order)),
+                _ => None,
+            })
+            .collect();
+        let rate = |k: usize| {
+            derivatives
+                .iter()
+                .find(|&&(_, s, order)| s == k && order == 1)
+                .map(|&(i, _, _)| i)
+        };
+        Some(Chain {
             filter: AntiAlias::butterworth(p.measurement_cutoff),
-            signals: (0..specs.len()).filter(|&i| specs[i].measured).collect(),
+            signals: filtered
+                .iter()
+                .enumerate()
+                .map(|(k, &i)| (i, rate(k)))
+                .collect(),
+            derivatives,
             offset,
         })
     }
@@ -218,7 +288,7 @@ impl Chain {
     /// The filter states' derivatives in `dy` for the raw `outputs` at the
     /// state `y`.
     pub(super) fn derivative(&self, outputs: &[f64], y: &[f64], dy: &mut [f64]) {
-        for (k, &i) in self.signals.iter().enumerate() {
+        for (k, &(i, _)) in self.signals.iter().enumerate() {
             let span = self.span(k);
             self.filter
                 .derivative(outputs[i], &y[span.clone()], &mut dy[span]);
@@ -227,15 +297,20 @@ impl Chain {
 
     /// The measured outputs read through their filters (states in `y`).
     pub(super) fn read(&self, y: &[f64], outputs: &mut [f64]) {
-        for (k, &i) in self.signals.iter().enumerate() {
+        for (k, &(i, _)) in self.signals.iter().enumerate() {
             outputs[i] = AntiAlias::output(&y[self.span(k)]);
+        }
+        for &(i, k, order) in &self.derivatives {
+            outputs[i] = self.filter.output_derivative(&y[self.span(k)], order);
         }
     }
 
-    /// Every filter at rest at its output's value in `outputs`.
-    pub(super) fn rest(&self, outputs: &[f64], y: &mut [f64]) {
-        for (k, &i) in self.signals.iter().enumerate() {
-            self.filter.rest(outputs[i], &mut y[self.span(k)]);
+    /// Every filter in the steady state of its output's value and rate in
+    /// `outputs` (a signal without a rate output: at rest at its value).
+    pub(super) fn start(&self, outputs: &[f64], y: &mut [f64]) {
+        for (k, &(i, rate)) in self.signals.iter().enumerate() {
+            let rate = rate.map_or(0.0, |r| outputs[r]);
+            self.filter.steady(outputs[i], rate, &mut y[self.span(k)]);
         }
     }
 }

@@ -35,7 +35,7 @@ pub use integrator::{Dopri5, IntegrationError};
 pub use kinematics::{EndTorques, Inputs, Kinematics, Stiffness};
 pub use measurement::{AntiAlias, ORDER as ANTI_ALIAS_ORDER};
 pub use model::{CrackContact, DynamicModel, ModelError};
-pub use outputs::{evaluate_outputs, output_specs, OutputInputs, OutputSpec};
+pub use outputs::{evaluate_outputs, output_specs, Measure, OutputInputs, OutputSpec};
 pub use probe::{BearingProbe, MeshProbe, PlanetMeshes, Probe};
 pub use recording::{record, resolving_sample_rate, Recording, RunSpec};
 pub use run::{Derived, Run, RUNNING_INDICATORS};

@@ -21,18 +21,41 @@ pub struct OutputSpec {
     pub name: String,
     pub unit: &'static str,
     pub description: String,
-    /// A vibration signal: read through the measurement chain when it is on
-    /// (see the `measurement` module), as a sensor and its DAQ would read it.
-    pub measured: bool,
+    /// How the measurement chain reads it when the chain is on (see the
+    /// `measurement` module).
+    pub measure: Measure,
 }
 
-/// A vibration signal's output.
+impl OutputSpec {
+    /// A vibration signal: read through the measurement chain when it is
+    /// on, as a sensor and its DAQ would read it.
+    pub fn is_measured(&self) -> bool {
+        self.measure != Measure::Direct
+    }
+}
+
+/// How the measurement chain reads an output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// As it is: a count, a stiffness, a contact state or a port quantity
+    /// (a filter's delay there would enter a master's loop).
+    Direct,
+    /// Through its own anti-alias filter.
+    Filtered,
+    /// The `order`-th time derivative (1 or 2) of the filtered output at
+    /// index `base`: the filter is linear and time-invariant, so it commutes
+    /// with d/dt, and a velocity or an acceleration read so is the filtered
+    /// velocity or acceleration itself, with no filter of its own.
+    Derivative { base: usize, order: usize },
+}
+
+/// A vibration signal's output, filtered by its own filter.
 fn measured(name: String, unit: &'static str, description: String) -> OutputSpec {
     OutputSpec {
         name,
         unit,
         description,
-        measured: true,
+        measure: Measure::Filtered,
     }
 }
 
@@ -42,7 +65,7 @@ fn spec(name: String, unit: &'static str, description: String) -> OutputSpec {
         name,
         unit,
         description,
-        measured: false,
+        measure: Measure::Direct,
     }
 }
 
@@ -52,34 +75,63 @@ const CENTRAL: [(Central, &str); 3] = [
     (Central::Carrier, "carrier"),
 ];
 
-/// Translational and torsional quantities of a body: name suffix, unit, meaning.
-const MOTION: [(&str, &str, &str); 9] = [
-    ("x", "m", "displacement x"),
-    ("y", "m", "displacement y"),
-    ("vx", "m/s", "velocity x"),
-    ("vy", "m/s", "velocity y"),
-    ("ax", "m/s2", "acceleration x"),
-    ("ay", "m/s2", "acceleration y"),
+/// A motion output: name suffix, unit, meaning, derivative (base, order).
+type Motion = (
+    &'static str,
+    &'static str,
+    &'static str,
+    Option<(usize, usize)>,
+);
+
+/// Translational and torsional quantities of a body: name suffix, unit,
+/// meaning, and which derivative of which displacement of the body it is
+/// (its index in this table, the order): evaluated as exactly that, so the
+/// measurement chain can read it from the displacement's filter.
+const MOTION: [Motion; 9] = [
+    ("x", "m", "displacement x", None),
+    ("y", "m", "displacement y", None),
+    ("vx", "m/s", "velocity x", Some((0, 1))),
+    ("vy", "m/s", "velocity y", Some((1, 1))),
+    ("ax", "m/s2", "acceleration x", Some((0, 2))),
+    ("ay", "m/s2", "acceleration y", Some((1, 2))),
     (
         "theta",
         "rad",
         "torsional vibration angle about the nominal rotation",
+        None,
     ),
-    ("omega", "rad/s", "torsional vibration speed"),
-    ("alpha", "rad/s2", "torsional vibration acceleration"),
+    ("omega", "rad/s", "torsional vibration speed", Some((6, 1))),
+    (
+        "alpha",
+        "rad/s2",
+        "torsional vibration acceleration",
+        Some((6, 2)),
+    ),
 ];
+
+/// A body's motion outputs (name prefix `body`) appended to `out`, each
+/// derivative reading its displacement's filter.
+fn push_motion(out: &mut Vec<OutputSpec>, body: &str, description: impl Fn(&str, &str) -> String) {
+    let first = out.len();
+    for (s, unit, what, derivative) in MOTION {
+        let mut o = measured(format!("{body}.{s}"), unit, description(s, what));
+        if let Some((base, order)) = derivative {
+            o.measure = Measure::Derivative {
+                base: first + base,
+                order,
+            };
+        }
+        out.push(o);
+    }
+}
 
 /// The output table for `planets` planets, in evaluation order.
 pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
     let mut out = Vec::new();
     for (_, body) in CENTRAL {
-        for (s, unit, what) in MOTION {
-            out.push(measured(
-                format!("{body}.{s}"),
-                unit,
-                format!("{body} {what}, housing frame"),
-            ));
-        }
+        push_motion(&mut out, body, |_, what| {
+            format!("{body} {what}, housing frame")
+        });
     }
     for body in ["sun", "ring"] {
         for (s, unit) in [("vx", "m/s"), ("vy", "m/s")] {
@@ -91,18 +143,14 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
         }
     }
     for n in 1..=planets {
-        for (s, unit, what) in MOTION {
+        push_motion(&mut out, &format!("planet[{n}]"), |s, what| {
             let axis = match s.chars().last() {
                 Some('x') => " (radial)",
                 Some('y') => " (tangential)",
                 _ => "",
             };
-            out.push(measured(
-                format!("planet[{n}].{s}"),
-                unit,
-                format!("planet {n} {what}{axis}, carrier frame"),
-            ));
-        }
+            format!("planet {n} {what}{axis}, carrier frame")
+        });
     }
     for n in 1..=planets {
         for mesh in ["sun_planet", "ring_planet"] {

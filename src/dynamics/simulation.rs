@@ -334,7 +334,7 @@ impl Simulation {
             model,
             solver,
         };
-        sim.rest_chain();
+        sim.start_chain();
         Ok(sim)
     }
 
@@ -385,15 +385,15 @@ impl Simulation {
         point
     }
 
-    /// Every filter of the measurement chain at rest at its output's value
-    /// in the current state.
-    fn rest_chain(&mut self) {
+    /// Every filter of the measurement chain in the steady state of its
+    /// output's value and rate in the current state.
+    fn start_chain(&mut self) {
         let Some(chain) = self.chain.clone() else {
             return;
         };
         self.state.copy_from_slice(&self.solver.y);
         self.raw_outputs(self.solver.t);
-        chain.rest(&self.values, &mut self.solver.y);
+        chain.start(&self.values, &mut self.solver.y);
         self.solver.invalidate();
     }
 
