@@ -29,7 +29,7 @@ fn energy(sim: &Simulation, k: &DMatrix<f64>, q_eq: &DVector<f64>) -> f64 {
     let m = sim.model.system.mass_diagonal();
     let y = &sim.solver.y;
     let q = DVector::from_column_slice(&y[..n]) - q_eq;
-    let v = DVector::from_column_slice(&y[n..]);
+    let v = DVector::from_column_slice(&y[n..2 * n]);
     0.5 * v.dot(&m.component_mul(&v)) + 0.5 * q.dot(&(k * &q))
 }
 

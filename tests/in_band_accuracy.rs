@@ -1,5 +1,11 @@
 //! The in-band accuracy measure: what an accelerometer and an analysis see of the
-//! outputs, against a reference run at tolerance 1e-9.
+//! outputs, against a reference run at tolerance 1e-9 of the raw model (point
+//! samples at the rate that resolves every mode, `measurement.cutoff = 0`).
+//!
+//! The solver's accuracy is measured on the raw model; what a master reads, the
+//! outputs through the default measurement chain sampled at its communication
+//! step, is measured against the reference's lines weighted by the chain's
+//! transfer function, so that folding would show.
 //!
 //! In band means below `BAND_HZ` (10 kHz, a bench accelerometer's range): every
 //! mesh-harmonic line n f_m below it with at least 1 % of the strongest such line
@@ -10,7 +16,7 @@
 //! bench sensor passes them.
 
 use planetary_gearbox::analysis::{amplitude_spectrum, peak_near, Window};
-use planetary_gearbox::dynamics::{record, resolving_sample_rate, Recording, RunSpec};
+use planetary_gearbox::dynamics::{record, resolving_sample_rate, AntiAlias, Recording, RunSpec};
 use planetary_gearbox::params::Params;
 use rustfft::{num_complex::Complex, FftPlanner};
 use std::sync::OnceLock;
@@ -35,19 +41,53 @@ const OUTPUTS: [&str; 5] = [
     "mesh.sun_planet[1].force",
 ];
 
-/// The reference: the defaults at tolerance 1e-9, run once for every test.
+/// The defaults with raw point samples: no measurement chain.
+fn raw() -> Params {
+    Params {
+        measurement_cutoff: 0.0,
+        ..Params::default()
+    }
+}
+
+/// The reference: the raw defaults at tolerance 1e-9, run once for every test.
 fn reference() -> &'static (Recording, f64) {
     static REFERENCE: OnceLock<(Recording, f64)> = OnceLock::new();
     REFERENCE.get_or_init(|| {
         run(&Params {
             simulation_tolerance: 1e-9,
-            ..Params::default()
+            ..raw()
         })
     })
 }
 
+/// The raw defaults at tolerance 1e-9 sampled at 200 kHz, for what a master
+/// reads through the chain. Of the compared outputs, the velocities' lines
+/// in the chain's passband are clean at this rate (their harmonics fall as
+/// 1/n² above the modes; at 57 kHz the ring's third line is 2.4 times its
+/// 200 kHz value); the sensor's acceleration and the mesh force are not, even
+/// here (57 against 200 kHz: 3.4 times and 1.8 % apart), and are checked
+/// through the packaged FMU against the chain's own fine record instead
+/// (tests/python/test_measurement.py).
+fn fine_reference() -> &'static (Recording, f64) {
+    static REFERENCE: OnceLock<(Recording, f64)> = OnceLock::new();
+    REFERENCE.get_or_init(|| {
+        let p = Params {
+            simulation_tolerance: 1e-9,
+            ..raw()
+        };
+        run_at(&p, 200_000.0)
+    })
+}
+
+/// The velocities compared through the chain (see [`fine_reference`]).
+const VELOCITIES: [&str; 3] = ["sun.rotating.vy", "planet[1].vy", "ring.rotating.vy"];
+
+/// A record of `p` at the rate that resolves every mode.
 fn run(p: &Params) -> (Recording, f64) {
-    let rate = resolving_sample_rate(p).unwrap();
+    run_at(p, resolving_sample_rate(p).unwrap())
+}
+
+fn run_at(p: &Params, rate: f64) -> (Recording, f64) {
     let spec = RunSpec {
         settle: 0.2,
         duration: 0.5,
@@ -109,7 +149,7 @@ fn in_band_errors(reference: &(Recording, f64), run: &(Recording, f64)) -> Vec<(
 
 #[test]
 fn at_the_default_tolerance_the_in_band_lines_and_peaks_are_within_one_percent_of_the_reference() {
-    let p = Params::default();
+    let p = raw();
     let reference = reference();
     let default = run(&p);
     assert_eq!(reference.1, default.1, "one sample rate for both");
@@ -138,7 +178,7 @@ fn at_the_default_tolerance_the_in_band_lines_and_peaks_are_within_one_percent_o
 fn worst_in_band_error(tolerance: f64) -> f64 {
     let run = run(&Params {
         simulation_tolerance: tolerance,
-        ..Params::default()
+        ..raw()
     });
     in_band_errors(reference(), &run)
         .into_iter()
@@ -165,6 +205,73 @@ fn the_in_band_error_follows_the_tolerance() {
             "tolerance {tolerance:e}: the in-band error {error:e} is {factor:.0} × the tolerance"
         );
     }
+}
+
+/// The worst relative error of the mesh lines below `edge_hz` of each output
+/// of `run` (sampled at its rate) against the reference's lines times
+/// `gain` at their frequency.
+fn line_errors(
+    run: &(Recording, f64),
+    edge_hz: f64,
+    gain: impl Fn(f64) -> f64,
+) -> Vec<(String, f64)> {
+    let reference = fine_reference();
+    VELOCITIES
+        .iter()
+        .map(|&name| {
+            let spectrum = |(rec, rate): &(Recording, f64)| {
+                amplitude_spectrum(rec.series(name).unwrap(), *rate, Window::Hann).unwrap()
+            };
+            let (s_ref, s) = (spectrum(reference), spectrum(run));
+            let lines: Vec<(f64, f64)> = (1..)
+                .map(|n| f64::from(n) * MESH_HZ)
+                .take_while(|&f| f < edge_hz)
+                .map(|f| {
+                    let line = |s| peak_near(s, f, 2.0).map_or(0.0, |(_, a)| a);
+                    (gain(f) * line(&s_ref), line(&s))
+                })
+                .collect();
+            let strongest = lines.iter().fold(0.0f64, |m, l| m.max(l.0));
+            let worst = lines
+                .iter()
+                .filter(|(a, _)| *a >= 0.01 * strongest)
+                .fold(0.0f64, |m, (a, b)| m.max((b / a - 1.0).abs()));
+            (name.to_string(), worst)
+        })
+        .collect()
+}
+
+/// What a master reads at the FMU's default communication step (1e-4 s:
+/// 10 kHz samples) through the default measurement chain: the mesh lines in
+/// the chain's passband are the raw fine reference's times |H|, within 1 %.
+/// Raw point samples at the same rate carry the folded content of everything
+/// above 5 kHz, and miss by more than 5 % (measured: the chain 0.001 to
+/// 0.09 %, point samples 0.3 to 16 %, the ring's worst).
+#[test]
+fn sampled_at_the_default_step_the_chain_keeps_the_reference_lines_and_point_samples_do_not() {
+    let rate = 10_000.0;
+    let p = Params::default();
+    let chain = AntiAlias::butterworth(p.measurement_cutoff);
+    assert!(rate >= chain.lowest_sample_rate_hz());
+    let edge = chain.passband_edge_hz();
+    for (name, error) in line_errors(&run_at(&p, rate), edge, |f| chain.gain(f)) {
+        println!(
+            "chain, 10 kHz: {name:<26} worst line {:.3} %",
+            100.0 * error
+        );
+        assert!(error < 0.01, "{name}: a line is {:.2} % off", 100.0 * error);
+    }
+    let point = line_errors(&run_at(&raw(), rate), edge, |_| 1.0);
+    for (name, error) in &point {
+        println!(
+            "point samples, 10 kHz: {name:<26} worst line {:.1} %",
+            100.0 * error
+        );
+    }
+    assert!(
+        point.iter().any(|(_, e)| *e > 0.05),
+        "point samples at 10 kHz fold nothing visible: {point:?}"
+    );
 }
 
 /// The ideal low-pass keeps a tone below the band and removes one above it.

@@ -146,7 +146,10 @@ fn derivatives_read_from_the_filter_are_the_filtered_derivatives() {
 #[test]
 fn the_top_mode_is_attenuated_as_the_transfer_function_says() {
     let cutoff = 10_000.0;
-    let raw = Params::default();
+    let raw = Params {
+        measurement_cutoff: 0.0,
+        ..Params::default()
+    };
     let run = RunSpec {
         settle: 0.03,
         duration: 0.06,
@@ -216,7 +219,11 @@ fn a_saved_run_with_the_chain_goes_on_bit_identically() {
         assert_eq!(run.outputs(), restored.outputs());
     }
     // And the chain is in them: the sensor read through it differs from the raw one.
-    let mut raw = Run::start(&Params::default(), Drive::Prescribed, inputs).unwrap();
+    let point_samples = Params {
+        measurement_cutoff: 0.0,
+        ..Params::default()
+    };
+    let mut raw = Run::start(&point_samples, Drive::Prescribed, inputs).unwrap();
     raw.advance(2.5e-3, inputs, None).unwrap();
     assert_ne!(raw.outputs(), run.outputs());
 }
@@ -230,6 +237,7 @@ fn a_fast_chain_on_a_smooth_model_stays_resolved() {
     let raw = Params {
         mesh_model: MeshModel::Constant,
         bearing_model: BearingModel::Constant,
+        measurement_cutoff: 0.0,
         ..Params::default()
     };
     let run = RunSpec {

@@ -69,7 +69,28 @@ impl AntiAlias {
     /// The highest frequency the passband is flat to 1 % up to \[Hz\]:
     /// |H| = 0.99 there.
     pub fn passband_edge_hz(&self) -> f64 {
-        self.cutoff_hz * (1.0 / (0.99f64 * 0.99) - 1.0).powf(1.0 / (2 * ORDER) as f64)
+        self.frequency_at_gain(0.99)
+    }
+
+    /// Where |H| = `gain` (0 < gain < 1) \[Hz\]: f_c (1/gain² − 1)^(1/2N).
+    fn frequency_at_gain(&self, gain: f64) -> f64 {
+        self.cutoff_hz * (1.0 / (gain * gain) - 1.0).powf(1.0 / (2 * ORDER) as f64)
+    }
+
+    /// The lowest sample rate the filter protects \[Hz\], 2.56 f_c: sampled
+    /// at it or faster, whatever folds onto the passband (up to
+    /// [`Self::passband_edge_hz`]) comes from where |H| ≤ 1 %, so it enters
+    /// attenuated a hundredfold or more. A communication step carries the
+    /// band when it is at most the inverse.
+    pub fn lowest_sample_rate_hz(&self) -> f64 {
+        self.passband_edge_hz() + self.frequency_at_gain(0.01)
+    }
+
+    /// The filter with the widest band that `sample_rate_hz` protects: its
+    /// [`Self::lowest_sample_rate_hz`] is `sample_rate_hz`.
+    pub fn carried_by(sample_rate_hz: f64) -> AntiAlias {
+        let per_cutoff = AntiAlias::butterworth(1.0).lowest_sample_rate_hz();
+        AntiAlias::butterworth(sample_rate_hz / per_cutoff)
     }
 
     /// The complex response H(j 2π f), as (real, imaginary).
@@ -199,6 +220,20 @@ mod tests {
         assert!((AntiAlias::output(&z) - delayed).abs() < 1e-15);
         assert_eq!(filter.output_derivative(&z, 1), rate);
         assert!(filter.output_derivative(&z, 2).abs() < 1e-9 * rate);
+    }
+
+    /// Sampled at the lowest protected rate, the frequency folding onto the
+    /// passband edge is attenuated to 1 %, from the Butterworth magnitude.
+    #[test]
+    fn the_lowest_protected_rate_folds_one_percent_onto_the_band_edge() {
+        let filter = AntiAlias::butterworth(2000.0);
+        let fs = filter.lowest_sample_rate_hz();
+        let folded = fs - filter.passband_edge_hz();
+        let butterworth = 1.0 / (1.0 + (folded / 2000.0f64).powi(2 * ORDER as i32)).sqrt();
+        assert!((butterworth - 0.01).abs() < 1e-12);
+        assert!((fs / 2000.0 - 2.5621).abs() < 1e-4, "{fs}");
+        let carried = AntiAlias::carried_by(fs);
+        assert!((carried.cutoff_hz() - 2000.0).abs() < 1e-9);
     }
 
     #[test]

@@ -21,6 +21,7 @@
 //! assert!(run.outputs().iter().all(|x| x.is_finite()));
 //! ```
 
+use super::measurement::AntiAlias;
 use super::simulation::Simulation;
 use crate::analysis::RevolutionIndicators;
 use crate::gear::PlanetaryGeometry;
@@ -122,6 +123,14 @@ impl Run {
 
     pub fn derived(&self) -> &Derived {
         &self.derived
+    }
+
+    /// The longest communication step whose sampling the measurement chain
+    /// protects \[s\] ([`AntiAlias::lowest_sample_rate_hz`]); `None` without
+    /// a chain (point samples).
+    pub fn longest_protected_step(&self) -> Option<f64> {
+        let cutoff = self.params.measurement_cutoff;
+        (cutoff > 0.0).then(|| 1.0 / AntiAlias::butterworth(cutoff).lowest_sample_rate_hz())
     }
 
     /// The outputs at the time reached, in the order of [`output_specs`],

@@ -111,12 +111,15 @@ pub struct Instance {
     /// Enabled log categories, as in [`super::LOG_CATEGORIES`]; all when debug logging is on with none named.
     categories: [bool; 5],
     debug_logging: bool,
+    /// Whether a communication step too long for the measurement chain has
+    /// been reported (once per instance, and again after fmi2Reset).
+    warned_long_step: bool,
     s: Snapshot,
 }
 
 /// Magic and version of the serialised FMU state.
 const STATE_MAGIC: &[u8; 8] = b"PGBXSTAT";
-const STATE_VERSION: u64 = 2;
+const STATE_VERSION: u64 = 3;
 
 impl Instance {
     /// A new instance of the FMU `variant` (a planet count alone: the
@@ -158,6 +161,7 @@ impl Instance {
             logger,
             categories: [true, true, true, true, false],
             debug_logging: false,
+            warned_long_step: false,
             s: Snapshot {
                 phase: Phase::Instantiated,
                 inputs,
@@ -325,6 +329,7 @@ impl Instance {
         )
         .expect("a fresh instance of the same model");
         self.s = fresh.s;
+        self.warned_long_step = false;
         Status::Ok
     }
 
@@ -568,7 +573,7 @@ impl Instance {
         match run.advance(now + h - start, self.s.inputs, Some(STEP_BUDGET)) {
             Ok(()) => {
                 self.s.last_successful_time = now + h;
-                Status::Ok
+                self.check_protected_step(h)
             }
             Err(SimulationError::Budget { reached, budget }) => {
                 self.s.last_successful_time = start + reached;
@@ -591,6 +596,31 @@ impl Instance {
                 Status::Discard
             }
         }
+    }
+
+    /// fmi2Warning, once, for a communication step longer than the
+    /// measurement chain protects: its samples fold content into the band.
+    fn check_protected_step(&mut self, h: f64) -> Status {
+        let longest = self.s.run.as_ref().and_then(Run::longest_protected_step);
+        let Some(longest) = longest.filter(|&l| h > l * (1.0 + 1e-9)) else {
+            return Status::Ok;
+        };
+        if self.warned_long_step {
+            return Status::Ok;
+        }
+        self.warned_long_step = true;
+        let cutoff = self.s.params.measurement_cutoff;
+        self.log(
+            Status::Warning,
+            &format!(
+                "fmi2DoStep: communicationStepSize = {h} s is longer than the {longest:.4e} s \
+                 the measurement chain protects (measurement.cutoff = {cutoff} Hz): samples this \
+                 far apart fold content from above the band into it attenuated less than a \
+                 hundredfold; for this step set measurement.cutoff to at most {:.1} Hz",
+                cutoff * longest / h
+            ),
+        );
+        Status::Warning
     }
 
     pub fn last_successful_time(&self) -> f64 {

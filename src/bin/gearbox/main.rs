@@ -36,6 +36,29 @@ struct Common {
     json: bool,
 }
 
+/// The measurement chain of a recording (see `measurement.cutoff`).
+#[derive(clap::Args)]
+struct Chain {
+    /// Cut-off of the anti-alias low-pass every vibration output passes before it is
+    /// sampled \[Hz\] [default: measurement.cutoff, lowered to the widest band
+    /// --sample-rate carries, 1/2.56 of it].
+    #[arg(long, value_name = "HZ", conflicts_with = "raw")]
+    cutoff: Option<f64>,
+    /// Record raw point samples, with no anti-alias low-pass (measurement.cutoff = 0).
+    #[arg(long)]
+    raw: bool,
+}
+
+impl Chain {
+    fn choice(&self) -> sim_cmd::ChainChoice {
+        match (self.raw, self.cutoff) {
+            (true, _) => sim_cmd::ChainChoice::Cutoff(0.0),
+            (false, Some(hz)) => sim_cmd::ChainChoice::Cutoff(hz),
+            (false, None) => sim_cmd::ChainChoice::Configured,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Mesh stiffness of planet 1's sun–planet and ring–planet meshes over one
@@ -81,6 +104,8 @@ enum Command {
     Simulate {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        chain: Chain,
         /// Recorded duration after settling \[s\].
         #[arg(long)]
         duration: f64,
@@ -145,6 +170,7 @@ fn main() -> ExitCode {
             .and_then(|p| modal_cmd::run_campbell(&p, common.json, out.as_deref(), max_rpm, steps)),
         Command::Simulate {
             common,
+            chain,
             duration,
             settle,
             sample_rate,
@@ -160,6 +186,7 @@ fn main() -> ExitCode {
                     ramp_to_rpm: ramp_to,
                     csv: csv.as_deref(),
                     json: common.json,
+                    chain: chain.choice(),
                 },
             )
         }),

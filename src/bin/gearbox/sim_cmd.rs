@@ -11,7 +11,7 @@ use planetary_gearbox::analysis::{
 };
 use planetary_gearbox::dynamics::run::{characteristic_frequencies, CharacteristicFrequencies};
 use planetary_gearbox::dynamics::{
-    record, resolving_sample_rate, DynamicModel, Recording, RunSpec,
+    record, resolving_sample_rate, AntiAlias, DynamicModel, Recording, RunSpec,
 };
 use planetary_gearbox::gear::PlanetaryGeometry;
 use planetary_gearbox::params::{CrackedGear, Params};
@@ -33,16 +33,71 @@ fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
+/// The measurement chain the command line asks for.
+#[derive(Debug, Clone, Copy)]
+pub enum ChainChoice {
+    /// `--cutoff` (0 with `--raw`): exactly this cut-off \[Hz\].
+    Cutoff(f64),
+    /// The configured `measurement.cutoff`, lowered to what the sample rate
+    /// carries.
+    Configured,
+}
+
 pub struct SimulateArgs<'a> {
     pub duration: f64,
     pub settle: f64,
-    /// `None`: [`resolving_sample_rate`], which resolves every mode (the
-    /// peaks, spectra and indicators then describe the vibration, not an
-    /// aliased copy of its top mode); a lower rate is recorded with a warning.
+    /// `None`: [`resolving_sample_rate`], which resolves every mode. Any rate
+    /// is recorded band-limited through the measurement chain (see
+    /// [`with_chain`]); raw point samples below the resolving rate describe
+    /// an aliased copy of the vibration and get a warning.
     pub sample_rate: Option<f64>,
     pub ramp_to_rpm: Option<f64>,
     pub csv: Option<&'a Path>,
     pub json: bool,
+    pub chain: ChainChoice,
+}
+
+/// `p` with the measurement chain of `choice` for a record at `sample_rate`,
+/// and what the user is told about it: a chain the rate cannot carry gets a
+/// warning (asked for with `--cutoff`) or is lowered to the widest band the
+/// rate carries (configured), and point samples below the rate that resolves
+/// every mode get a warning.
+fn with_chain(
+    p: &Params,
+    choice: ChainChoice,
+    sample_rate: f64,
+    resolving: f64,
+) -> (Params, Vec<String>) {
+    let mut p = p.clone();
+    let mut told = Vec::new();
+    let asked = match choice {
+        ChainChoice::Cutoff(hz) => hz,
+        ChainChoice::Configured => p.measurement_cutoff,
+    };
+    let carried = AntiAlias::carried_by(sample_rate).cutoff_hz();
+    p.measurement_cutoff = asked;
+    if asked > carried {
+        match choice {
+            ChainChoice::Cutoff(_) => told.push(format!(
+                "--sample-rate {sample_rate} Hz cannot carry the {asked} Hz band of --cutoff: it needs {} Hz or more, or else what lies from {} Hz up folds onto the band attenuated less than a hundredfold (the widest band this rate carries is {carried:.1} Hz)",
+                AntiAlias::butterworth(asked).lowest_sample_rate_hz(),
+                sample_rate - AntiAlias::butterworth(asked).passband_edge_hz(),
+            )),
+            ChainChoice::Configured => {
+                told.push(format!(
+                    "measurement.cutoff {asked} Hz lowered to {carried:.1} Hz, the widest band --sample-rate {sample_rate} Hz carries (--cutoff keeps a band, --raw records point samples)"
+                ));
+                p.measurement_cutoff = carried;
+            }
+        }
+    }
+    if p.measurement_cutoff == 0.0 && sample_rate < resolving {
+        told.push(format!(
+            "--sample-rate {sample_rate} Hz is below {resolving} Hz, the rate that resolves every mode of this gear set (2.5 times its highest natural frequency): the record holds point samples with no anti-alias filter, so the vibration above {} Hz folds into its band, and its peaks, spectra and RMS describe the folded signal",
+            sample_rate / 2.0
+        ));
+    }
+    (p, told)
 }
 
 pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
@@ -51,12 +106,9 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
         .map_or(p.operating_input_speed, |rpm| rpm * 2.0 * PI / 60.0);
     let resolving = resolving_sample_rate(p).map_err(err)?;
     let sample_rate = a.sample_rate.unwrap_or(resolving);
-    if sample_rate < resolving {
-        super::warn_all(&[format!(
-            "--sample-rate {sample_rate} Hz is below {resolving} Hz, the rate that resolves every mode of this gear set (2.5 times its highest natural frequency): the record holds point samples with no anti-alias filter, so the vibration above {} Hz folds into its band, and its peaks, spectra and RMS describe the folded signal",
-            sample_rate / 2.0
-        )]);
-    }
+    let (p, told) = with_chain(p, a.chain, sample_rate, resolving);
+    let p = &p;
+    super::warn_all(&told);
     let start = Instant::now();
     let rec = record(
         p,
@@ -83,6 +135,7 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
         .collect::<Result<_, String>>()?;
     let mut out = json!({
         "duration_s": a.duration, "settle_s": a.settle, "sample_rate_hz": sample_rate,
+        "measurement_cutoff_hz": p.measurement_cutoff,
         "final_speed_rad_s": final_speed, "steps": rec.stats[0], "rejected_steps": rec.stats[1],
         "rhs_evaluations": rec.stats[2], "wall_time_s": wall,
         "real_time_factor": (a.settle + a.duration) / wall, "outputs": stats,
@@ -296,6 +349,12 @@ fn nan_null(x: f64) -> Value {
 }
 
 pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliResult {
+    // One rate for both cases, the healthy set's (the crack moves the mean
+    // mesh stiffness, hence the top mode, by far less than the rounding).
+    let sample_rate = resolving_sample_rate(p).map_err(err)?;
+    let (p, told) = with_chain(p, ChainChoice::Configured, sample_rate, sample_rate);
+    super::warn_all(&told);
+    let p = &p;
     let healthy = Params {
         crack_gear: CrackedGear::None,
         ..p.clone()
@@ -305,9 +364,6 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
         ..p.clone()
     };
     let f = characteristic_frequencies(p).map_err(err)?;
-    // One rate for both cases, the healthy set's (the crack moves the mean
-    // mesh stiffness, hence the top mode, by far less than the rounding).
-    let sample_rate = resolving_sample_rate(&healthy).map_err(err)?;
     let start = Instant::now();
     let h = run_case(&healthy, &f, sample_rate)?;
     let c = run_case(&cracked, &f, sample_rate)?;
@@ -326,6 +382,7 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
     let report = json!({
         "mesh_frequency_hz": f.mesh,
         "sample_rate_hz": sample_rate,
+        "measurement_cutoff_hz": p.measurement_cutoff,
         "mesh_frequency_measured_hz": measured_mesh,
         "bearing_frequency_hz": f.planet_bearing,
         "characteristic_frequencies_hz": {"mesh": f.mesh, "sun_shaft": f.sun_shaft, "carrier": f.carrier,
