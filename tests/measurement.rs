@@ -228,9 +228,10 @@ fn a_saved_run_with_the_chain_goes_on_bit_identically() {
     assert_ne!(raw.outputs(), run.outputs());
 }
 
-/// The filter states are not error-controlled: the step bounds itself to
-/// resolve them. A linear model (constant meshes and bearings) steps long,
-/// and a 100 kHz chain on it stays finite and passes the band unchanged.
+/// The step bounds itself to keep the filters stable (their own error
+/// control sees to accuracy). A linear model (constant meshes and bearings)
+/// steps long, and a 100 kHz chain on it stays finite and passes the band
+/// unchanged.
 #[test]
 fn a_fast_chain_on_a_smooth_model_stays_resolved() {
     use planetary_gearbox::params::{BearingModel, MeshModel};
@@ -250,9 +251,9 @@ fn a_fast_chain_on_a_smooth_model_stays_resolved() {
     for (name, series) in b.names.iter().zip(&b.series) {
         assert!(series.iter().all(|x| x.is_finite()), "{name}");
     }
-    // The chain's steps: at most a quarter of 1/ω_c each.
+    // The chain's steps: at most 1/ω_c each.
     let span = run.settle + run.duration;
-    assert!(b.stats[0] as f64 >= span * 4.0 * 2.0 * PI * 1e5);
+    assert!(b.stats[0] as f64 >= span * 2.0 * PI * 1e5);
     // In band (1 kHz, |H| = 1 − 1e-32) the sun's velocity is the raw one.
     let sun = |rec| spectrum(rec, "sun.rotating.vy", run.sample_rate);
     let mesh = mesh_frequency(&raw);

@@ -137,6 +137,9 @@ def start_values(case: dict) -> dict:
         "crack.angle": float(case["angle"]),
         "input_torque": float(case["torque"]),
         "input_speed": float(case["speed"]),
+        # Raw point samples: the sweep records at 200 kHz and band-limits the sensor
+        # itself (`indicators.band_limit`), as its published maps were made.
+        "measurement.cutoff": 0.0,
     }
     values.update(case.get("extra") or {})
     return values

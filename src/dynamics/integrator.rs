@@ -96,9 +96,10 @@ pub struct Dopri5 {
     pub h: f64,
     pub rtol: f64,
     pub atol: Vec<f64>,
-    /// The components the error control watches: the first this many (the
-    /// rest, e.g. a measurement chain's filter states, ride along).
-    controlled: usize,
+    /// Where the second group of components begins (e.g. a measurement
+    /// chain's filter states): each group's error is measured apart, so that
+    /// neither dilutes the other's, and the step answers to the worse.
+    group: usize,
     /// Largest step allowed \[s\].
     pub h_max: f64,
     /// Stage derivatives; `k[0]` holds f(t, y) when `k1_valid`.
@@ -129,7 +130,7 @@ impl Dopri5 {
             h: h_max,
             rtol,
             atol,
-            controlled: n,
+            group: n,
             h_max,
             k: std::array::from_fn(|_| vec![0.0; n]),
             k1_valid: false,
@@ -144,9 +145,10 @@ impl Dopri5 {
         }
     }
 
-    /// Watches only the first `m` components in the error control.
-    pub fn control_first(&mut self, m: usize) {
-        self.controlled = m.min(self.y.len());
+    /// Measures the error of the components from `m` on apart from the first
+    /// `m` (the RMS of each group, the step controlled by the larger).
+    pub fn control_apart(&mut self, m: usize) {
+        self.group = m.min(self.y.len());
     }
 
     /// Forgets the stored derivative (after the state or the inputs changed).
@@ -255,9 +257,20 @@ impl Dopri5 {
     }
 
     fn error_norm(&self, h: f64) -> f64 {
-        let n = self.controlled;
+        let n = self.y.len();
+        self.group_error(h, 0..self.group)
+            .max(self.group_error(h, self.group..n))
+    }
+
+    /// The RMS of the scaled error estimate over the components `range`
+    /// (0 when empty).
+    fn group_error(&self, h: f64, range: std::ops::Range<usize>) -> f64 {
+        let count = range.len();
+        if count == 0 {
+            return 0.0;
+        }
         let mut sum = 0.0;
-        for i in 0..n {
+        for i in range {
             let mut e = 0.0;
             for (j, kj) in self.k.iter().enumerate() {
                 e += E[j] * kj[i];
@@ -265,7 +278,7 @@ impl Dopri5 {
             let scale = self.atol[i] + self.rtol * self.y[i].abs().max(self.ynew[i].abs());
             sum += (h * e / scale).powi(2);
         }
-        (sum / n as f64).sqrt()
+        (sum / count as f64).sqrt()
     }
 
     fn build_dense(&mut self, h: f64) {

@@ -303,11 +303,30 @@ impl Chain {
         })
     }
 
-    /// The longest step that integrates the filters stably and accurately
-    /// \[s\]: a quarter of 1/ω_c, where the explicit Runge–Kutta stages
-    /// resolve the fastest section (its stability ends near h ω_c = 3).
+    /// The longest step that integrates the filters stably \[s\]: 1/ω_c,
+    /// well inside the explicit Runge–Kutta stages' stability region for
+    /// every pole of the filter (it ends near h ω_c = 3); the error control
+    /// of the filter states sees to their accuracy.
     pub(super) fn max_step(&self) -> f64 {
-        0.25 / (2.0 * PI * self.filter.cutoff_hz())
+        1.0 / (2.0 * PI * self.filter.cutoff_hz())
+    }
+
+    /// Absolute tolerances of the filter states: per section, its output on
+    /// the scale `scale(unit)` of its signal's unit and its rate on that
+    /// times ω_c (the scale of the band's content).
+    pub(super) fn tolerances(
+        &self,
+        specs: &[super::OutputSpec],
+        scale: impl Fn(&str) -> f64,
+    ) -> Vec<f64> {
+        let omega = 2.0 * PI * self.filter.cutoff_hz();
+        self.signals
+            .iter()
+            .flat_map(|&(i, _)| {
+                let s = scale(specs[i].unit);
+                (0..SECTIONS).flat_map(move |_| [s, s * omega])
+            })
+            .collect()
     }
 
     /// How many states the chain adds.

@@ -276,13 +276,26 @@ impl Simulation {
             }
         }
         assert_eq!(y.len(), 2 * n + drive.extra_states());
-        let controlled = y.len();
-        let chain = Chain::new(&p, &output_specs(model.system.planets.len()), controlled);
+        let mechanical = y.len();
+        let specs = output_specs(model.system.planets.len());
+        let chain = Chain::new(&p, &specs, mechanical);
         if let Some(chain) = &chain {
-            // Filter states ride along outside the error control: they follow
-            // the controlled outputs smoothly.
+            // Filter states under their own error control, on the scales of
+            // the static deflection, its velocity and acceleration at the mesh
+            // frequency, and the force of such a deflection of a mesh.
+            let tol = p.simulation_tolerance;
+            let force = model.system.mesh_stiffness[0] * scale;
+            let turn = scale / model.system.radius[2];
             y.extend(vec![0.0; chain.states()]);
-            atol.extend(vec![1.0; chain.states()]);
+            atol.extend(chain.tolerances(&specs, |unit| {
+                tol * match unit {
+                    "m" => scale,
+                    "m/s" => scale * mesh_rate,
+                    "m/s2" => scale * mesh_rate * mesh_rate,
+                    "N" => force,
+                    _ => turn,
+                }
+            }));
         }
         let total = y.len();
         // A step never spans more than a tenth of a mesh cycle: at the start
@@ -301,7 +314,7 @@ impl Simulation {
         // resolve them by itself.
         let h_max = chain.as_ref().map_or(h_max, |c| h_max.min(c.max_step()));
         let mut solver = Dopri5::new(0.0, y, p.simulation_tolerance, atol, h_max);
-        solver.control_first(controlled);
+        solver.control_apart(mechanical);
         let mut notes = start_notes(&model, &q0, rate, torque);
         notes.extend(ignored_crack(&p));
         let mut sim = Simulation {

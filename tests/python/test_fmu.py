@@ -230,7 +230,7 @@ def reference(model):
     e_tol = np.max(np.abs(runs[TOL] - runs[TOL / 100]), axis=0)
     peak = np.max(np.abs(runs[TOL / 100]), axis=0)
     assert np.all(e_tol > 0), "runs at TOL and TOL/100 are identical: the tolerance is not used"
-    return {"times": times, "x": runs[TOL], "e_tol": e_tol, "peak": peak}
+    return {"times": times, "x": runs[TOL], "x_fine": runs[TOL / 100], "e_tol": e_tol, "peak": peak}
 
 
 def check_within_solver_error(label, diff, reference):
@@ -318,16 +318,35 @@ def test_declared_dependencies_hold(model):
 
 
 def test_fmu_equals_cli(model, reference, run_cli, tmp_path):
+    """The CLI's record and the FMU's outputs at its communication points
+    differ by no more than the two runs' own solver errors, each measured
+    against its run at TOL/100 (the CLI steps freely, the FMU ends a step at
+    every communication point, so their errors differ; the FMU's alone, as
+    this test assumed before, was 3 % short of the difference for
+    planet[1].vy once the outputs were band-limited), and the difference
+    shrinks with the tolerance: both converge on one solution."""
     md_speed, md_torque = model.start("input_speed"), model.start("input_torque")
-    csv_file = tmp_path / "cli.csv"
-    config = f"operating.input_speed = {md_speed!r}\noperating.input_torque = {md_torque!r}\nsimulation.tolerance = {TOL!r}\n"
-    run_cli("simulate", "--duration", "0.2", "--settle", "0", "--sample-rate", str(1 / STEP), "--csv", str(csv_file), config=config)
-    cli = np.genfromtxt(csv_file, delimiter=",", names=True, deletechars="")
+    cli = {}
+    for tol in (TOL, TOL / 100):
+        csv_file = tmp_path / f"cli_{tol:g}.csv"
+        config = f"operating.input_speed = {md_speed!r}\noperating.input_torque = {md_torque!r}\nsimulation.tolerance = {tol!r}\n"
+        run_cli("simulate", "--duration", "0.2", "--settle", "0", "--sample-rate", str(1 / STEP), "--csv", str(csv_file), config=config)
+        cli[tol] = np.genfromtxt(csv_file, delimiter=",", names=True, deletechars="")
     fmu_t = reference["times"][1:]
-    assert len(cli) == len(fmu_t)
-    assert np.max(np.abs(cli["time"] - fmu_t)) < 1e-12
-    diff = np.array([np.max(np.abs(cli[n] - reference["x"][:, j])) for j, n in enumerate(COMPARED)])
-    check_within_solver_error("FMU vs CLI, max |diff|", diff, reference)
+    assert len(cli[TOL]) == len(fmu_t)
+    assert np.max(np.abs(cli[TOL]["time"] - fmu_t)) < 1e-12
+    column = lambda rec: np.column_stack([rec[n] for n in COMPARED])  # noqa: E731
+    x_cli, x_cli_fine = column(cli[TOL]), column(cli[TOL / 100])
+    e_cli = np.max(np.abs(x_cli - x_cli_fine), axis=0)
+    diff = np.max(np.abs(x_cli - reference["x"]), axis=0)
+    diff_fine = np.max(np.abs(x_cli_fine - reference["x_fine"]), axis=0)
+    report("FMU vs CLI", **{n: f"{d / p:.2e} of peak (bound {(e + c) / p:.2e}; at TOL/100 {f / p:.2e})"
+                           for n, d, e, c, f, p in zip(COMPARED, diff, reference["e_tol"], e_cli, diff_fine, reference["peak"])})
+    for name, d, e, c, f in zip(COMPARED, diff, reference["e_tol"], e_cli, diff_fine):
+        assert d <= e + c, f"FMU vs CLI: {name} differs by {d:.3e}, beyond the two runs' solver errors {e:.3e} + {c:.3e}"
+        # measured: 3.9 to 7.9 times smaller (a floor near 1e-6 of the peak remains,
+        # with or without the measurement chain)
+        assert f < d / 2, f"FMU vs CLI: {name} differs by {f:.3e} at TOL/100 against {d:.3e} at TOL: no convergence"
 
 
 # ---------------------------------------------------------------------------

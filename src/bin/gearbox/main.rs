@@ -40,8 +40,9 @@ struct Common {
 #[derive(clap::Args)]
 struct Chain {
     /// Cut-off of the anti-alias low-pass every vibration output passes before it is
-    /// sampled \[Hz\] [default: measurement.cutoff, lowered to the widest band
-    /// --sample-rate carries, 1/2.56 of it].
+    /// sampled \[Hz\] [default: simulate: measurement.cutoff, lowered to the widest band
+    /// --sample-rate carries, 1/2.562 of it; paper: the widest band its samples carry,
+    /// unless the configuration sets measurement.cutoff].
     #[arg(long, value_name = "HZ", conflicts_with = "raw")]
     cutoff: Option<f64>,
     /// Record raw point samples, with no anti-alias low-pass (measurement.cutoff = 0).
@@ -127,6 +128,8 @@ enum Command {
     Paper {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        chain: Chain,
         /// Write the time series, spectra and the JSON report into this directory.
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
@@ -190,9 +193,8 @@ fn main() -> ExitCode {
                 },
             )
         }),
-        Command::Paper { common, out } => {
-            load(&common).and_then(|p| sim_cmd::run_paper(&p, common.json, out.as_deref()))
-        }
+        Command::Paper { common, chain, out } => load(&common)
+            .and_then(|p| sim_cmd::run_paper(&p, chain.choice(), common.json, out.as_deref())),
         Command::Params => Ok(params_table()),
     };
     match result {

@@ -41,6 +41,8 @@ pub enum ChainChoice {
     /// The configured `measurement.cutoff`, lowered to what the sample rate
     /// carries.
     Configured,
+    /// The widest band the sample rate carries.
+    Widest,
 }
 
 pub struct SimulateArgs<'a> {
@@ -70,11 +72,12 @@ fn with_chain(
 ) -> (Params, Vec<String>) {
     let mut p = p.clone();
     let mut told = Vec::new();
+    let carried = AntiAlias::carried_by(sample_rate).cutoff_hz();
     let asked = match choice {
         ChainChoice::Cutoff(hz) => hz,
         ChainChoice::Configured => p.measurement_cutoff,
+        ChainChoice::Widest => carried,
     };
-    let carried = AntiAlias::carried_by(sample_rate).cutoff_hz();
     p.measurement_cutoff = asked;
     if asked > carried {
         match choice {
@@ -83,7 +86,7 @@ fn with_chain(
                 AntiAlias::butterworth(asked).lowest_sample_rate_hz(),
                 sample_rate - AntiAlias::butterworth(asked).passband_edge_hz(),
             )),
-            ChainChoice::Configured => {
+            ChainChoice::Configured | ChainChoice::Widest => {
                 told.push(format!(
                     "measurement.cutoff {asked} Hz lowered to {carried:.1} Hz, the widest band --sample-rate {sample_rate} Hz carries (--cutoff keeps a band, --raw records point samples)"
                 ));
@@ -348,11 +351,29 @@ fn nan_null(x: f64) -> Value {
     }
 }
 
-pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliResult {
+/// The paper case's measurement chain unless the command line or the
+/// configuration asks for one: the widest band its samples carry. The
+/// paper's peaks are of its unfiltered solution, so the comparison keeps the
+/// content up to the top modes; the chain removes what would fold.
+fn paper_chain(p: &Params, asked: ChainChoice) -> ChainChoice {
+    match asked {
+        ChainChoice::Configured if p.measurement_cutoff == Params::default().measurement_cutoff => {
+            ChainChoice::Widest
+        }
+        other => other,
+    }
+}
+
+pub fn run_paper(
+    p: &Params,
+    chain: ChainChoice,
+    json_out: bool,
+    out: Option<&Path>,
+) -> super::CliResult {
     // One rate for both cases, the healthy set's (the crack moves the mean
     // mesh stiffness, hence the top mode, by far less than the rounding).
     let sample_rate = resolving_sample_rate(p).map_err(err)?;
-    let (p, told) = with_chain(p, ChainChoice::Configured, sample_rate, sample_rate);
+    let (p, told) = with_chain(p, paper_chain(p, chain), sample_rate, sample_rate);
     super::warn_all(&told);
     let p = &p;
     let healthy = Params {
@@ -404,14 +425,15 @@ pub fn run_paper(p: &Params, json_out: bool, out: Option<&Path>) -> super::CliRe
     if json_out {
         return Ok(format!("{report}\n"));
     }
-    Ok(paper_table(&f, measured_mesh, [&h, &c], sample_rate, wall))
+    let recording = (sample_rate, p.measurement_cutoff);
+    Ok(paper_table(&f, measured_mesh, [&h, &c], recording, wall))
 }
 
 fn paper_table(
     f: &CharacteristicFrequencies,
     measured: f64,
     [h, c]: [&Case; 2],
-    rate: f64,
+    (rate, cutoff): (f64, f64),
     wall: f64,
 ) -> String {
     let mut s = String::from("quantity                         paper      model (healthy)   model (cracked)   paper (cracked)\n");
@@ -446,7 +468,7 @@ fn paper_table(
     }
     let _ = writeln!(
         s,
-        "(velocities: {}; sampled at {rate} Hz, resolving the highest mode; both cases in {wall:.2} s)",
+        "(velocities: {}; sampled at {rate} Hz, resolving the highest mode, through a {cutoff:.1} Hz anti-alias chain; both cases in {wall:.2} s)",
         COMPARED.map(|c| c.1).join(", ")
     );
     s
