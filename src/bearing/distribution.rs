@@ -61,6 +61,10 @@ pub struct BallSetState {
     pub loaded_balls: u32,
     /// Largest inner-race ball load \[N\] (0 when no ball is loaded).
     pub max_ball_load: f64,
+    /// Strain potential of all balls \[J\], whose gradient is `force` (the Hertz
+    /// contacts' energy less the centrifugal force's work, see
+    /// [`super::BallLoad::energy`]).
+    pub energy: f64,
 }
 
 /// A bearing's contact prepared once for the many evaluations of its ball set (by
@@ -224,6 +228,7 @@ impl BallBearing {
             stiffness: set.stiffness,
             loaded_balls: set.loaded,
             max_ball_load: set.max_load,
+            energy: set.energy,
         }
     }
 

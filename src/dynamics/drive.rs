@@ -2,6 +2,7 @@
 //! torsional shafts of the speed-driven ports, and the inputs' checks.
 
 use super::error::SimulationError;
+use super::probe::ShaftProbe;
 use crate::params::{Params, PARAMETERS};
 
 /// How the set's rotation is driven, and what the two inputs of
@@ -59,6 +60,29 @@ impl Shafts {
     /// ahead of the shaft end).
     pub(super) fn torque(&self, k: usize, twist: f64, twist_rate: f64) -> f64 {
         self.stiffness[k] * twist + self.damping[k] * twist_rate
+    }
+
+    /// Both shafts at their far ends' speeds \[rad/s\], twists \[rad\] and
+    /// twist rates \[rad/s\]: torques, elastic energy ½ k φ², dissipation c φ'².
+    pub(super) fn probe(
+        &self,
+        far_end_speed: [f64; 2],
+        twist: [f64; 2],
+        rate: [f64; 2],
+    ) -> ShaftProbe {
+        let each = |k: usize| {
+            (
+                0.5 * self.stiffness[k] * twist[k] * twist[k],
+                self.damping[k] * rate[k] * rate[k],
+            )
+        };
+        let [(e0, d0), (e1, d1)] = [each(0), each(1)];
+        ShaftProbe {
+            far_end_speed,
+            torque: [0, 1].map(|k| self.torque(k, twist[k], rate[k])),
+            energy: e0 + e1,
+            dissipation: d0 + d1,
+        }
     }
 }
 

@@ -36,7 +36,7 @@ pub use kinematics::{EndTorques, Inputs, Kinematics, Stiffness};
 pub use measurement::{AntiAlias, ORDER as ANTI_ALIAS_ORDER};
 pub use model::{CrackContact, DynamicModel, ModelError};
 pub use outputs::{evaluate_outputs, output_specs, OutputInputs, OutputSpec};
-pub use probe::{BearingProbe, MeshProbe, PlanetMeshes, Probe};
+pub use probe::{BearingProbe, MeshProbe, PlanetMeshes, Probe, ShaftProbe};
 pub use recording::{record, resolving_sample_rate, Recording, RunSpec};
 pub use run::{Derived, Run, RUNNING_INDICATORS};
 pub use simulation::{Sample, Simulation};

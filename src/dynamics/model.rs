@@ -369,7 +369,24 @@ impl DynamicModel {
         }
         if let Some(pr) = probe {
             pr.carrier_reaction = reaction * self.system.radius[0];
+            pr.output_torque = self.delivered_torque(kin, q, pr.pin_torque);
         }
+    }
+
+    /// The torque the carrier delivers to the output shaft with the speed
+    /// prescribed \[N·m\]: with the rigid rotation, the carrier's reaction to
+    /// its planets, the torque their bearings apply through its pins
+    /// (`pin_torque`), less what the carrier's own nominal acceleration takes
+    /// (its inertia, the output shaft's included, times Ω̇_c); its torsional
+    /// vibration is left to the load (docs/model.md §6, "Output torque").
+    /// Without the rigid rotation, the carrier's torsional support's torque.
+    fn delivered_torque(&self, kin: &Kinematics, q: &[f64], pin_torque: f64) -> f64 {
+        if self.rigid.is_none() {
+            let uc = Central::Carrier.offset() + 2;
+            return self.system.supports[0].torsional * q[uc] / self.system.radius[0];
+        }
+        let (_, _, omega_dot) = self.carrier(kin);
+        pin_torque - self.system.bodies.carrier.inertia * omega_dot
     }
 
     /// Accelerations q'' into `acc` when the rotation is free: the torques
@@ -417,6 +434,7 @@ impl DynamicModel {
         }
         if let Some(pr) = probe {
             pr.carrier_reaction = -torques.load;
+            pr.output_torque = torques.load;
         }
         alpha
     }
@@ -433,6 +451,11 @@ impl DynamicModel {
         mut probe: Option<&mut Probe>,
     ) {
         f.iter_mut().for_each(|a| *a = 0.0);
+        if let Some(pr) = probe.as_deref_mut() {
+            pr.potential_energy = 0.0;
+            pr.dissipation = 0.0;
+            pr.pin_torque = 0.0;
+        }
         let (theta_c, omega, _) = self.carrier(kin);
         self.add_meshes(kin, q, v, f, mode, probe.as_deref_mut());
         self.add_planet_bearings(kin, q, v, f, probe.as_deref_mut());
@@ -502,6 +525,28 @@ impl DynamicModel {
                 coast.add_to(f, push_coast);
                 if let Some(pr) = probe.as_deref_mut() {
                     let (on_drive, on_coast) = (drive_compression > 0.0, coast_compression > 0.0);
+                    for (on, k, compression, push, rate) in [
+                        (
+                            on_drive,
+                            k_drive,
+                            drive_compression,
+                            push_drive,
+                            drive.of(v),
+                        ),
+                        (
+                            on_coast,
+                            k_coast,
+                            coast_compression,
+                            push_coast,
+                            -coast.of(v),
+                        ),
+                    ] {
+                        if on {
+                            let book = contact_book(k, compression, push, rate);
+                            pr.potential_energy += book.energy;
+                            pr.dissipation += book.dissipation;
+                        }
+                    }
                     *pr.meshes[n].get_mut(m) = MeshProbe {
                         force: push_drive - push_coast,
                         stiffness: f64::from(u8::from(on_drive)) * k_drive
@@ -536,6 +581,10 @@ impl DynamicModel {
             planet.bearing_radial.add_to(f, -fr);
             planet.bearing_tangential.add_to(f, -ft);
             if let Some(pr) = probe.as_deref_mut() {
+                // The pin is the carrier's: u_c enters the tangential deflection with 1.
+                pr.pin_torque -= self.system.radius[0] * ft;
+                pr.potential_energy += state.energy;
+                pr.dissipation += c * (vr * vr + vt * vt);
                 pr.planet_bearings[n] = BearingProbe {
                     force: [fr, ft],
                     radial_stiffness: state.radial_stiffness(),
@@ -570,11 +619,17 @@ impl DynamicModel {
             let (gx, gy) = (self.weight[b][0] - fxh, self.weight[b][1] - fyh);
             // Damping of the housing-frame velocity R (v + Ω × x), back in the carrier frame.
             let ct = self.central_damping_scale[b] * state.mean_stiffness().sqrt();
-            f[i] += c * gx + s * gy - ct * (v[i] - omega * y);
-            f[i + 1] += -s * gx + c * gy - ct * (v[i + 1] + omega * x);
-            let torsional = self.system.supports[b].torsional;
-            f[i + 2] -= torsional / (r * r) * u + self.torsional_damping[b] * v[i + 2];
+            let (vxh, vyh) = (v[i] - omega * y, v[i + 1] + omega * x);
+            f[i] += c * gx + s * gy - ct * vxh;
+            f[i + 1] += -s * gx + c * gy - ct * vyh;
+            let torsional = self.system.supports[b].torsional / (r * r);
+            let cu = self.torsional_damping[b];
+            f[i + 2] -= torsional * u + cu * v[i + 2];
             if let Some(pr) = probe.as_deref_mut() {
+                // The weight's potential is −w·x in the housing frame.
+                let [wx, wy] = self.weight[b];
+                pr.potential_energy += state.energy + 0.5 * torsional * u * u - (wx * xh + wy * yh);
+                pr.dissipation += ct * (vxh * vxh + vyh * vyh) + cu * v[i + 2] * v[i + 2];
                 let bearing = BearingProbe {
                     force: [fxh, fyh],
                     radial_stiffness: state.radial_stiffness(),
@@ -629,19 +684,11 @@ impl DynamicModel {
             acceleration: alpha,
             ..Kinematics::default()
         });
-        let zs_zp = self.teeth[0] / self.teeth[1];
         let a = self.system.radius[0];
         for (k, (body, r)) in self.bodies().enumerate() {
             let i = 3 * k;
             let m = body.mass;
-            // Angular acceleration of the body: the carrier's, the sun's
-            // (Ω̇_c + θ''), a planet's (Ω̇_c − θ'' z_s/z_p), the ring held.
-            let angular = match k {
-                0 => omega_dot,
-                1 => 0.0,
-                2 => omega_dot + alpha,
-                _ => omega_dot - alpha * zs_zp,
-            };
+            let angular = self.nominal_rotation(k, omega_dot, alpha);
             f[i] += m * omega_dot * q[i + 1];
             f[i + 1] -= m * omega_dot * q[i];
             f[i + 2] -= body.inertia * angular / r;
@@ -649,6 +696,42 @@ impl DynamicModel {
                 f[i + 1] -= m * a * omega_dot;
             }
         }
+    }
+
+    /// The nominal rotation of body `k` (coordinate order) for the carrier's
+    /// `carrier` and the sun's `relative` to the carrier (angles, rates or
+    /// accelerations alike): the carrier's, the sun's (carrier + relative), a
+    /// planet's (carrier − relative z_s/z_p), the ring held.
+    fn nominal_rotation(&self, k: usize, carrier: f64, relative: f64) -> f64 {
+        match k {
+            0 => carrier,
+            1 => 0.0,
+            2 => carrier + relative,
+            _ => carrier - relative * self.teeth[0] / self.teeth[1],
+        }
+    }
+
+    /// The set's kinetic energy in the housing frame \[J\] at the kinematics
+    /// `kin` and the state (q, q'): each body's translation carried round by
+    /// the carrier frame, |q' + Ω_c × (R + q)|² with R the planets' pins at
+    /// the centre distance, and its rotation at its nominal speed plus its
+    /// torsional vibration u'/r, with the shafts' inertias lumped at sun and
+    /// carrier. The same kinematics as the frame terms and the rotation's
+    /// inertia of the equations of motion, which follow from it.
+    pub fn kinetic_energy(&self, kin: &Kinematics, q: &[f64], v: &[f64]) -> f64 {
+        let (_, omega, _) = self.carrier(kin);
+        let a = self.system.radius[0];
+        self.bodies()
+            .enumerate()
+            .map(|(k, (body, r))| {
+                let i = 3 * k;
+                let pin = if k >= 3 { a } else { 0.0 };
+                let vx = v[i] - omega * q[i + 1];
+                let vy = v[i + 1] + omega * (pin + q[i]);
+                let spin = self.nominal_rotation(k, omega, kin.rate) + v[i + 2] / r;
+                0.5 * (body.mass * (vx * vx + vy * vy) + body.inertia * spin * spin)
+            })
+            .sum()
     }
 
     /// The static equilibrium under the input torque at constant relative
@@ -809,6 +892,28 @@ const MAX_DOFS: usize = 45;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// What one flank in contact stores and dissipates.
+struct ContactBook {
+    /// ½ k δ² \[J\].
+    energy: f64,
+    /// The damper's share of the push times the compression rate \[W\].
+    dissipation: f64,
+}
+
+/// The books of a flank in contact with stiffness `k` \[N/m\], compression
+/// δ > 0 \[m\], push \[N\] and compression rate \[m/s\]: the spring stores
+/// ½ k δ², and the damper carries the rest of the push, push − k δ, whose
+/// power on the compression rate is what it dissipates. That is c δ̇² while
+/// the damper adds to the spring, and, where a separating contact's damper
+/// would pull (push clamped to 0), −k δ δ̇ > 0: the spring's energy released
+/// into a damper that holds the push at zero.
+fn contact_book(k: f64, compression: f64, push: f64, rate: f64) -> ContactBook {
+    ContactBook {
+        energy: 0.5 * k * compression * compression,
+        dissipation: (push - k * compression) * rate,
+    }
 }
 
 /// The rigid-body rotation normalised to φᵀMφ = 1, if sun and carrier are

@@ -186,14 +186,42 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
     out.push(spec(
         "output_torque".into(),
         "N.m",
-        "torque the carrier delivers to the load".into(),
+        "torque the carrier delivers to the load: its planets' bearings' torque on its pins less its own nominal inertia torque (speed prescribed), the output shaft's torque (speed ports)".into(),
     ));
     out.push(spec(
         "output_speed".into(),
         "rad/s",
         "carrier (output) speed".into(),
     ));
+    out.extend(energy_specs());
     out
+}
+
+/// The energy books (docs/model.md §6, "Energy books"): what crosses the
+/// two shaft ends, what the dampers dissipate, what the set stores.
+fn energy_specs() -> [OutputSpec; 4] {
+    [
+        spec(
+            "power.input".into(),
+            "W",
+            "power into the gearbox through the input shaft: input torque times the sun's speed (speed ports: times the input shaft's far-end speed)".into(),
+        ),
+        spec(
+            "power.output".into(),
+            "W",
+            "power out through the output shaft: output (or load) torque times the carrier's speed (speed ports: times the output shaft's far-end speed)".into(),
+        ),
+        spec(
+            "power.loss".into(),
+            "W",
+            "power dissipated inside: every mesh, bearing, mount and support damper (speed ports: and the shafts' dampers)".into(),
+        ),
+        spec(
+            "energy.stored".into(),
+            "J",
+            "kinetic energy of every body in the housing frame plus the potential energy of every mesh, bearing, mount and support and of the weight (speed ports: and of the shafts' twist)".into(),
+        ),
+    ]
 }
 
 /// Everything the outputs are computed from at one instant.
@@ -288,17 +316,30 @@ pub fn evaluate_outputs(x: &OutputInputs<'_>, out: &mut Vec<f64>) {
         pr.carrier_bearing.radial_stiffness,
     ]);
     out.push(sensor_acceleration(x, theta_c, ring_housing_acc));
-    let uc = Central::Carrier.offset() + 2;
-    let a = sys.radius[0];
-    let torque = if x.model.has_rigid_mode() {
-        -x.probe.carrier_reaction
-    } else {
-        sys.supports[0].torsional * x.q[uc] / a
+    let sun_speed = x.model.sun_speed(x.kin.rate, x.v);
+    let carrier_speed = x.model.carrier_speed(x.kin.rate, x.v);
+    out.extend([x.input_torque, sun_speed, pr.output_torque, carrier_speed]);
+    let (power_in, power_out, shaft_loss, shaft_energy) = match pr.shafts {
+        Some(s) => (
+            s.torque[0] * s.far_end_speed[0],
+            s.torque[1] * s.far_end_speed[1],
+            s.dissipation,
+            s.energy,
+        ),
+        None => (
+            x.input_torque * sun_speed,
+            pr.output_torque * carrier_speed,
+            0.0,
+            0.0,
+        ),
     };
-    out.push(x.input_torque);
-    out.push(x.model.sun_speed(x.kin.rate, x.v));
-    out.push(torque);
-    out.push(x.model.carrier_speed(x.kin.rate, x.v));
+    let kinetic = x.model.kinetic_energy(&x.kin, x.q, x.v);
+    out.extend([
+        power_in,
+        power_out,
+        pr.dissipation + shaft_loss,
+        kinetic + pr.potential_energy + shaft_energy,
+    ]);
 }
 
 /// Radial housing acceleration at the sensor: the ring's own acceleration

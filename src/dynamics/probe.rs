@@ -1,6 +1,7 @@
 //! The internal forces one evaluation of the equations of motion records for
-//! the outputs: every mesh, every bearing, the supports and the carrier's
-//! reaction, each under its own name.
+//! the outputs: every mesh, every bearing, the supports, the carrier's
+//! reaction and the torque it delivers, the springs' potential energy and
+//! the dampers' dissipation, each under its own name.
 
 use crate::system::Central;
 
@@ -62,6 +63,33 @@ pub struct Probe {
     /// Torque the load applies to the carrier \[N·m\]: the reaction that holds
     /// a prescribed speed, or the load torque of a free rotation.
     pub carrier_reaction: f64,
+    /// Torque the planets' bearings apply to the carrier through its pins \[N·m\].
+    pub pin_torque: f64,
+    /// Torque the carrier delivers to the output shaft \[N·m\] (the output
+    /// `output_torque`; see [`super::DynamicModel::accelerations`]).
+    pub output_torque: f64,
+    /// Potential energy of every spring and contact (meshes, bearings,
+    /// mounts, torsional supports) and of the central members' weight \[J\].
+    pub potential_energy: f64,
+    /// Power dissipated by every damper (meshes, bearings, mounts, torsional
+    /// supports) \[W\], not negative.
+    pub dissipation: f64,
+    /// The torsional shafts of the speed ports, when the drive has them.
+    pub shafts: Option<ShaftProbe>,
+}
+
+/// The two torsional shafts of the speed ports (input, output) in one
+/// evaluation: what crosses their far ends, what they store and dissipate.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ShaftProbe {
+    /// Speeds imposed on the far ends \[rad/s\].
+    pub far_end_speed: [f64; 2],
+    /// Torques the shafts transmit \[N·m\]: into the sun, out of the carrier.
+    pub torque: [f64; 2],
+    /// Elastic energy of both twists \[J\].
+    pub energy: f64,
+    /// Power both dampers dissipate \[W\].
+    pub dissipation: f64,
 }
 
 impl Probe {

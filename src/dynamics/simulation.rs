@@ -76,7 +76,7 @@ impl Rhs<'_> {
     }
 
     /// dy = f(t, y) for the state y = \[q, q', (θ, θ', (twist_in, twist_out))\].
-    fn eval(&self, t: f64, y: &[f64], dy: &mut [f64], probe: Option<&mut Probe>) -> Point {
+    fn eval(&self, t: f64, y: &[f64], dy: &mut [f64], mut probe: Option<&mut Probe>) -> Point {
         let model = self.model;
         let n = model.dofs();
         let (q, v) = (&y[..n], &y[n..2 * n]);
@@ -102,22 +102,25 @@ impl Rhs<'_> {
             rate,
             acceleration: 0.0,
         };
-        let (sun, load) = match self.drive {
+        let (sun, load, shafts) = match self.drive {
             Drive::ShaftSpeeds => {
+                let twist = [y[2 * n + 2], y[2 * n + 3]];
                 let twist_rate = [
                     inputs[0] - model.sun_speed(rate, v),
                     model.carrier_speed(rate, v) - inputs[1],
                 ];
                 dy[2 * n + 2..2 * n + 4].copy_from_slice(&twist_rate);
-                (
-                    self.shafts.torque(0, y[2 * n + 2], twist_rate[0]),
-                    self.shafts.torque(1, y[2 * n + 3], twist_rate[1]),
-                )
+                let shafts = self.shafts.probe(inputs, twist, twist_rate);
+                (shafts.torque[0], shafts.torque[1], Some(shafts))
             }
-            _ => (inputs[0], inputs[1]),
+            _ => (inputs[0], inputs[1], None),
         };
         let torques = EndTorques { sun, load };
-        let alpha = model.accelerations_free(&sided, torques, q, v, &mut dy[n..2 * n], probe);
+        let acc = &mut dy[n..2 * n];
+        let alpha = model.accelerations_free(&sided, torques, q, v, acc, probe.as_deref_mut());
+        if let Some(pr) = probe {
+            pr.shafts = shafts;
+        }
         dy[2 * n] = rate;
         dy[2 * n + 1] = alpha;
         Point {

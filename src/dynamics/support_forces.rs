@@ -91,6 +91,8 @@ pub struct SupportState {
     pub loaded_balls: u32,
     /// Largest inner-race ball load \[N\].
     pub max_ball_load: f64,
+    /// Strain potential \[J\] whose gradient in the displacement is `force`.
+    pub energy: f64,
 }
 
 impl SupportState {
@@ -120,19 +122,23 @@ impl SupportLaw {
             SupportLaw::Linear(k) => SupportState {
                 force: [k * x, k * y],
                 stiffness: [*k, 0.0, 0.0, *k],
+                energy: 0.5 * k * (x * x + y * y),
                 ..SupportState::default()
             },
             SupportLaw::Hertz(b) => b.state(kin, x, y),
             SupportLaw::Linearised { contact, path } => {
                 // Force, tangent and balls of the law at the reference and the
                 // current cage angle; the force then follows the tangent. The
-                // balls reported are those of the reference.
+                // balls reported are those of the reference; the potential
+                // is the reference's plus the tangent law's (K is symmetric).
                 let about = contact.reference(path, kin);
                 let mut s = contact.state(kin, about[0], about[1]);
                 let (dx, dy) = (x - about[0], y - about[1]);
                 let k = s.stiffness;
-                s.force[0] += k[0] * dx + k[1] * dy;
-                s.force[1] += k[2] * dx + k[3] * dy;
+                let added = [k[0] * dx + k[1] * dy, k[2] * dx + k[3] * dy];
+                s.energy += (s.force[0] + 0.5 * added[0]) * dx + (s.force[1] + 0.5 * added[1]) * dy;
+                s.force[0] += added[0];
+                s.force[1] += added[1];
                 s
             }
         }
@@ -192,6 +198,7 @@ impl BallContact {
             ],
             loaded_balls: s.loaded_balls,
             max_ball_load: s.max_ball_load,
+            energy: s.energy,
         }
     }
 
