@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{a065808f-13a7-6f0b-4594-326c2beee09c}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{5664b9c4-6595-51c3-a81f-4d01833a3d90}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanetaryGearbox" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -7,6 +7,9 @@
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -22,6 +25,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -607,94 +613,106 @@
     <ScalarVariable name="sensor.acceleration" valueReference="180" description="radial housing acceleration at the sensor, with the planet-pass transmission path" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="output_torque" valueReference="181" description="torque the carrier delivers to the load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_torque" valueReference="181" description="torque the carrier delivers to the load: its planets&apos; bearings&apos; torque on its pins less its own nominal inertia torque (speed prescribed), the output shaft&apos;s torque (speed ports)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="output_speed" valueReference="182" description="carrier (output) speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.rms" valueReference="183" description="RMS of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.input" valueReference="183" description="power into the gearbox through the input shaft: input torque times the sun&apos;s speed (speed ports: times the input shaft&apos;s far-end speed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="power.output" valueReference="184" description="power out through the output shaft: output (or load) torque times the carrier&apos;s speed (speed ports: times the output shaft&apos;s far-end speed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="power.loss" valueReference="185" description="power dissipated inside: every mesh, bearing, mount and support damper (speed ports: and the shafts&apos; dampers)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.stored" valueReference="186" description="kinetic energy of every body in the housing frame plus the potential energy of every mesh, bearing, mount and support and of the weight (speed ports: and of the shafts&apos; twist)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.rms" valueReference="187" description="RMS of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.peak" valueReference="184" description="peak |sensor.acceleration| over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="indicator.peak" valueReference="188" description="peak |sensor.acceleration| over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.crest_factor" valueReference="185" description="crest factor of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="indicator.crest_factor" valueReference="189" description="crest factor of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.kurtosis" valueReference="186" description="kurtosis of sensor.acceleration over the last carrier revolution (3 for Gaussian noise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="indicator.kurtosis" valueReference="190" description="kurtosis of sensor.acceleration over the last carrier revolution (3 for Gaussian noise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[1]" valueReference="187" description="natural frequency 1 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[1]" valueReference="191" description="natural frequency 1 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[2]" valueReference="188" description="natural frequency 2 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[2]" valueReference="192" description="natural frequency 2 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[3]" valueReference="189" description="natural frequency 3 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[3]" valueReference="193" description="natural frequency 3 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[4]" valueReference="190" description="natural frequency 4 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[4]" valueReference="194" description="natural frequency 4 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[5]" valueReference="191" description="natural frequency 5 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[5]" valueReference="195" description="natural frequency 5 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[6]" valueReference="192" description="natural frequency 6 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[6]" valueReference="196" description="natural frequency 6 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[7]" valueReference="193" description="natural frequency 7 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[7]" valueReference="197" description="natural frequency 7 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[8]" valueReference="194" description="natural frequency 8 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[8]" valueReference="198" description="natural frequency 8 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[9]" valueReference="195" description="natural frequency 9 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[9]" valueReference="199" description="natural frequency 9 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[10]" valueReference="196" description="natural frequency 10 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[10]" valueReference="200" description="natural frequency 10 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[11]" valueReference="197" description="natural frequency 11 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[11]" valueReference="201" description="natural frequency 11 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[12]" valueReference="198" description="natural frequency 12 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[12]" valueReference="202" description="natural frequency 12 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[13]" valueReference="199" description="natural frequency 13 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[13]" valueReference="203" description="natural frequency 13 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[14]" valueReference="200" description="natural frequency 14 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[14]" valueReference="204" description="natural frequency 14 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[15]" valueReference="201" description="natural frequency 15 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[15]" valueReference="205" description="natural frequency 15 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[16]" valueReference="202" description="natural frequency 16 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[16]" valueReference="206" description="natural frequency 16 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[17]" valueReference="203" description="natural frequency 17 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[17]" valueReference="207" description="natural frequency 17 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[18]" valueReference="204" description="natural frequency 18 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[18]" valueReference="208" description="natural frequency 18 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.mesh" valueReference="205" description="mesh frequency z_s z_r/(z_s + z_r) f_s, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.mesh" valueReference="209" description="mesh frequency z_s z_r/(z_s + z_r) f_s, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.carrier" valueReference="206" description="carrier rotation frequency, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.carrier" valueReference="210" description="carrier rotation frequency, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.sun_fault" valueReference="207" description="sun fault frequency N (f_s - f_c): a sun tooth meeting the planets, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.sun_fault" valueReference="211" description="sun fault frequency N (f_s - f_c): a sun tooth meeting the planets, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.planet_pass" valueReference="208" description="planet-pass frequency N f_c, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.planet_pass" valueReference="212" description="planet-pass frequency N f_c, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.planet_bearing" valueReference="209" description="planet bearing ball-pass frequency over its loaded inner ring, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.planet_bearing" valueReference="213" description="planet bearing ball-pass frequency over its loaded inner ring, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="analysis.sample_rate" valueReference="210" description="sample rate resolving every mode (2.5 times the highest natural frequency, rounded up to a whole kHz): the running indicators sample sensor.acceleration at it, and communication steps of its inverse or shorter resolve the outputs in time (longer ones fold the top modes onto lower frequencies)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="analysis.sample_rate" valueReference="214" description="sample rate resolving every mode (2.5 times the highest natural frequency, rounded up to a whole kHz): the running indicators sample sensor.acceleration at it, and communication steps of its inverse or shorter resolve the outputs in time (longer ones fold the top modes onto lower frequencies)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
@@ -808,6 +826,10 @@
       <Unknown index="185" dependencies=""/>
       <Unknown index="186" dependencies=""/>
       <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="80"/>
@@ -942,6 +964,10 @@
       <Unknown index="209"/>
       <Unknown index="210"/>
       <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
