@@ -193,10 +193,10 @@ fn the_books_close_through_a_reversal_in_every_drive() {
 /// the loss itself: within 2 % of the dissipated energy with the speed
 /// prescribed and through the torque ports (measured 0.2 % and 0.14 %). The
 /// speed ports' residual, 16 % of their small loss (2.8 mJ), is the
-/// linearised kinematics' own: on the coast flank, the planets displaced by
-/// the backlash, the rigid rotation's fixed lever arms leave a torque
-/// imbalance of 1.2e-5 (docs/model.md §6); it stays below 2e-5 of the energy
-/// through the input.
+/// linearised kinematics' own: on the coast flank, the planets displaced
+/// across the backlash, their bearings' radial forces along the pins' fixed
+/// radial lines leave a torque imbalance of 1.2e-5 (docs/model.md §6); it
+/// stays below 2e-5 of the energy through the input.
 #[test]
 fn without_time_varying_force_laws_the_books_close_on_the_scale_of_the_loss() {
     for (name, b) in reversals(true, 8e5) {
