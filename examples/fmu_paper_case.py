@@ -12,6 +12,11 @@ settling time (discarded) and then records the carrier-frame y velocity of
 the sun (`sun.rotating.vy`), planet 1's velocity and the ring's, at every
 communication point.
 
+Every velocity is read through the FMU's measurement chain (`measurement.cutoff`,
+default 2 kHz, or --cutoff): the peaks are band-limited ones. `gearbox paper` reads
+through the widest band its 57 kHz samples carry (22.2 kHz) to compare with the
+paper's unfiltered peaks; `--cutoff 22247.4` gives the same here.
+
 Writes `fmu_paper_case.png` into --out: the sun velocity over two relative
 sun revolutions, the cracked-minus-healthy difference, and the amplitude spectra around the mesh frequency, with the
 sun fault side bands N (f_s - f_c) marked. Prints the peak velocities
@@ -56,7 +61,7 @@ def ensure_fmu(path):
     return path
 
 
-def run_case(md, unzipdir, crack_item, torque, speed, settle, duration, step, tolerance):
+def run_case(md, unzipdir, crack_item, torque, speed, settle, duration, step, tolerance, cutoff=None):
     """One instance: returns the recorded times, outputs {name: array}, the calculated
     frequencies and the communication step (`step`, or 1/analysis.sample_rate for None)."""
     vr = {v.name: v.valueReference for v in md.modelVariables}
@@ -66,9 +71,11 @@ def run_case(md, unzipdir, crack_item, torque, speed, settle, duration, step, to
     fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
     fmu.setInteger([vr["crack.gear"]], [crack_item])
     fmu.setReal([vr["input_torque"], vr["input_speed"]], [torque, speed])
+    if cutoff is not None:
+        fmu.setReal([vr["measurement.cutoff"]], [cutoff])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    names = ["frequency.mesh", "frequency.carrier", "frequency.sun_fault", "analysis.sample_rate"]
+    names = ["frequency.mesh", "frequency.carrier", "frequency.sun_fault", "analysis.sample_rate", "measurement.cutoff"]
     freqs = dict(zip(names, fmu.getReal([vr[n] for n in names])))
     step = step or 1.0 / freqs["analysis.sample_rate"]
     n_settle, n_rec = int(round(settle / step)), int(round(duration / step))
@@ -105,6 +112,8 @@ def main(argv=None):
                     help="communication step [s] (default: 1/analysis.sample_rate, resolving every mode)")
     ap.add_argument("--report", type=pathlib.Path, default=None, help="write the peaks [mm/s] as JSON to this file")
     ap.add_argument("--tolerance", type=float, default=None, help="solver tolerance (default: the DefaultExperiment's)")
+    ap.add_argument("--cutoff", type=float, default=None,
+                    help="measurement.cutoff [Hz]: the anti-alias chain's cut-off (default: the FMU's, 2 kHz; 0: raw samples)")
     args = ap.parse_args(argv)
 
     fmu_path = ensure_fmu(args.fmu)
@@ -117,7 +126,7 @@ def main(argv=None):
         for label, item in (("healthy", 1), ("cracked sun", 2)):
             t0 = time.perf_counter()
             results[label] = run_case(md, unzipdir, item, args.torque, args.rpm * RPM, args.settle,
-                                      args.duration, args.step, tolerance)
+                                      args.duration, args.step, tolerance, args.cutoff)
             step = results[label][3]
             print(f"{label}: {args.settle + args.duration:.2f} s simulated in {time.perf_counter() - t0:.1f} s "
                   f"({int(round((args.settle + args.duration) / step))} steps of {step:g} s)")
@@ -125,6 +134,7 @@ def main(argv=None):
     t, healthy, freqs, step = results["healthy"]
     _, cracked, _, _ = results["cracked sun"]
     fm, fc, fsf = freqs["frequency.mesh"], freqs["frequency.carrier"], freqs["frequency.sun_fault"]
+    cutoff = freqs["measurement.cutoff"]
     print(f"mesh frequency {fm:.2f} Hz, carrier {fc:.3f} Hz, sun fault N(f_s - f_c) {fsf:.3f} Hz")
     print(f"{'peak velocity [mm/s]':<22}{'healthy':>10}{'cracked':>10}   paper (healthy / cracked)")
     peaks = {}
@@ -136,7 +146,8 @@ def main(argv=None):
     ph, pc = np.max(np.abs(healthy["sensor.acceleration"])), np.max(np.abs(cracked["sensor.acceleration"]))
     print(f"{'sensor.acceleration':<22}{ph:>10.2f}{pc:>10.2f}   [m/s2]")
     if args.report:
-        args.report.write_text(json.dumps({"step_s": step, "peak_velocity_mm_s": peaks}))
+        args.report.write_text(json.dumps({"step_s": step, "measurement_cutoff_hz": cutoff,
+                                           "peak_velocity_mm_s": peaks}))
 
     fig, axes = plt.subplots(4, 1, figsize=(10, 12))
     # Two revolutions of the sun relative to the carrier (two passes of the cracked tooth past each planet).
@@ -146,8 +157,9 @@ def main(argv=None):
     ax.plot((t[keep] - t[0]) * 1e3, 1e3 * healthy["sun.rotating.vy"][keep], lw=0.8, label="healthy")
     ax.plot((t[keep] - t[0]) * 1e3, 1e3 * cracked["sun.rotating.vy"][keep], lw=0.8, alpha=0.8, label="cracked sun")
     ph, pc = peaks["sun.rotating.vy"]
-    ax.set_title(f"FMU, {args.torque:g} N·m, {args.rpm:g} rpm: sun.rotating.vy, peak {ph:.2f} / {pc:.2f} mm/s "
-                 f"(paper {PAPER_PEAKS['sun.rotating.vy'][0]} / {PAPER_PEAKS['sun.rotating.vy'][1]})", fontsize=9)
+    ax.set_title(f"FMU, {args.torque:g} N·m, {args.rpm:g} rpm: sun.rotating.vy through a {cutoff:g} Hz chain, "
+                 f"peak {ph:.2f} / {pc:.2f} mm/s (the paper's unfiltered {PAPER_PEAKS['sun.rotating.vy'][0]} / "
+                 f"{PAPER_PEAKS['sun.rotating.vy'][1]})", fontsize=9)
     ax.set_xlabel(f"time after {t[0]:.4f} s [ms] (two relative sun revolutions)")
     ax.set_ylabel("velocity [mm/s]")
     ax.grid(alpha=0.3)
@@ -162,7 +174,8 @@ def main(argv=None):
     for ax, (label, data) in zip(axes[2:], (("healthy", healthy), ("cracked sun", cracked))):
         f, a = amplitude_spectrum(data["sun.rotating.vy"], step)
         band = (f > 0.5 * fm) & (f < 2.5 * fm)
-        ax.plot(f[band], 1e3 * a[band], lw=0.8, color="C0" if label == "healthy" else "C1")
+        ax.semilogy(f[band], 1e3 * a[band], lw=0.8, color="C0" if label == "healthy" else "C1")
+        ax.set_ylim(1e-7, 1.0)
         for k in (1, 2):
             ax.axvline(k * fm, color="k", lw=0.6, ls="--")
             for m in range(-4, 5):
@@ -170,8 +183,8 @@ def main(argv=None):
                     ax.axvline(k * fm + m * fsf, color="r", lw=0.4, alpha=0.5)
         ax.set_title(f"{label}: amplitude spectrum of sun.rotating.vy ({args.duration:g} s record, Hann); "
                      f"dashed: mesh harmonics, red: ± n·{fsf:.2f} Hz sun-fault side bands", fontsize=9)
-        ax.set_ylabel("amplitude [mm/s]")
-        ax.grid(alpha=0.3)
+        ax.set_ylabel("amplitude [mm/s], log")
+        ax.grid(alpha=0.3, which="both")
     axes[-1].set_xlabel("frequency [Hz]")
     fig.tight_layout()
     png = args.out / "fmu_paper_case.png"

@@ -61,7 +61,9 @@ fn drive(f: &Fmu, h: f64, duration: f64, inputs: impl Fn(f64) -> (f64, f64)) -> 
         let mark = f.env.len();
         let st = f.step(t, h);
         match st {
-            OK => {
+            // fmi2Warning: a step longer than the measurement chain protects
+            // (once per instance; tests/fmi_measurement.rs).
+            OK | WARNING => {
                 t += h;
                 steps += 1;
                 let (st, v) = f.get_reals(&outs);
@@ -410,7 +412,8 @@ fn tiny_positive_steps_are_accepted() {
         let f = Fmu::new("tiny");
         f.init();
         if t0 > 0.0 {
-            assert_eq!(f.step(0.0, t0), OK);
+            // fmi2Warning: 1/1024 s is longer than the measurement chain protects.
+            assert_eq!(f.step(0.0, t0), WARNING);
         }
         let st = f.step(t0, h);
         assert_eq!(st, OK, "doStep(t = {t0}, h = {h:e}): {}", f.env.dump());
@@ -583,7 +586,9 @@ fn a_step_beyond_the_work_budget_ends_in_discard_at_the_time_reached() {
         let mut t = 0.0;
         while t < reached {
             let h = (reached - t).min(1e-3);
-            assert_eq!(g.step(t, h), OK, "{}", g.env.dump());
+            // fmi2Warning once: 1 ms is longer than the measurement chain protects.
+            let st = g.step(t, h);
+            assert!(st == OK || st == WARNING, "{st}: {}", g.env.dump());
             t += h;
         }
         let (_, reference) = g.get_reals(&vrs);
@@ -596,7 +601,9 @@ fn a_step_beyond_the_work_budget_ends_in_discard_at_the_time_reached() {
         }
         // Back to the saved start, and on with a shorter step.
         assert_eq!(unsafe { api::fmi2SetFMUstate(f.c, saved) }, OK);
-        assert_eq!(f.step(0.0, 0.01), OK, "{}", f.env.dump());
+        // fmi2Warning: the instance's first completed step longer than the
+        // measurement chain protects.
+        assert_eq!(f.step(0.0, 0.01), WARNING, "{}", f.env.dump());
     }
 }
 

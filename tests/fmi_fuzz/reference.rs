@@ -190,7 +190,31 @@ pub fn setup_valid(start: f64, tol: Option<f64>, stop: Option<f64>) -> bool {
 /// [`MAX_STEP`] or beyond the stop time; a step below [`NEGLIGIBLE_STEP`]
 /// from the model's time succeeds; a step from the model's time (within
 /// 1e-10 relative) may succeed or be discarded; in between, an error too.
+///
+/// A step longer than the measurement chain protects may also end in
+/// fmi2Warning (once per instance): longer than [`protected_step`] at the
+/// default cut-off, any step once fixed parameters (the cut-off among them)
+/// changed.
 pub fn step_statuses(m: &M, t: f64, h: f64) -> &'static [c_int] {
+    let statuses = step_statuses_without_warning(m, t, h);
+    if !(m.fixed_changed || h > protected_step()) {
+        return statuses;
+    }
+    match statuses {
+        [OK] => &[OK, WARNING],
+        [OK, DISCARD] => &[OK, WARNING, DISCARD],
+        [OK, DISCARD, ERROR] => &[OK, WARNING, DISCARD, ERROR],
+        other => other,
+    }
+}
+
+/// The longest communication step the default measurement chain protects \[s\].
+fn protected_step() -> f64 {
+    let cutoff = planetary_gearbox::params::Params::default().measurement_cutoff;
+    1.0 / planetary_gearbox::dynamics::AntiAlias::butterworth(cutoff).lowest_sample_rate_hz()
+}
+
+fn step_statuses_without_warning(m: &M, t: f64, h: f64) -> &'static [c_int] {
     let now = m.time;
     let scale = now.abs().max(1.0);
     let time_ok = t.is_finite() && (t - now).abs() <= 1e-10 * scale;

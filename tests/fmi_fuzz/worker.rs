@@ -1267,7 +1267,7 @@ impl Worker {
         }
         self.check(&what, mark, st, step_statuses(&self.m, t, h))?;
         match st {
-            OK => {
+            OK | WARNING => {
                 STEPS_OK.fetch_add(1, Relaxed);
                 self.m.time = now + h;
                 self.m.speed_before = self.m.speed;
