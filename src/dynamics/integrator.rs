@@ -112,6 +112,8 @@ pub struct Dopri5 {
     rejected: bool,
     ytmp: Vec<f64>,
     ynew: Vec<f64>,
+    /// A stage's or the error estimate's Σ_j c_j k_j, per component.
+    sum: Vec<f64>,
     /// Dense-output polynomial of the last step, and its \[t0, t1\].
     dense: Vec<[f64; 5]>,
     pub last_step: (f64, f64),
@@ -139,6 +141,7 @@ impl Dopri5 {
             rejected: false,
             ytmp: vec![0.0; n],
             ynew: vec![0.0; n],
+            sum: vec![0.0; n],
             dense: vec![[0.0; 5]; n],
             last_step: (t, t),
             stats: [0; 3],
@@ -164,7 +167,6 @@ impl Dopri5 {
         t_stop: f64,
         jump: bool,
     ) -> Result<f64, IntegrationError> {
-        let n = self.y.len();
         if !self.k1_valid {
             let t = if self.after_jump {
                 self.t + ONE_SIDED
@@ -199,12 +201,9 @@ impl Dopri5 {
                 });
             }
             for s in 1..7 {
-                for i in 0..n {
-                    let mut acc = 0.0;
-                    for (a, kj) in A[s].iter().zip(&self.k).take(s) {
-                        acc += a * kj[i];
-                    }
-                    self.ytmp[i] = self.y[i] + h * acc;
+                weighted_sum(&A[s][..s], &self.k, &mut self.sum);
+                for ((yt, y), acc) in self.ytmp.iter_mut().zip(&self.y).zip(&self.sum) {
+                    *yt = y + h * acc;
                 }
                 let mut ts = self.t + C[s] * h;
                 if reaching && jump && C[s] == 1.0 {
@@ -256,41 +255,40 @@ impl Dopri5 {
         }
     }
 
-    fn error_norm(&self, h: f64) -> f64 {
+    fn error_norm(&mut self, h: f64) -> f64 {
+        weighted_sum(&E, &self.k, &mut self.sum);
         let n = self.y.len();
         self.group_error(h, 0..self.group)
             .max(self.group_error(h, self.group..n))
     }
 
-    /// The RMS of the scaled error estimate over the components `range`
-    /// (0 when empty).
+    /// The RMS of the scaled error estimate h Σ_j E_j k_j (in `sum`) over
+    /// the components `range` (0 when empty).
     fn group_error(&self, h: f64, range: std::ops::Range<usize>) -> f64 {
         let count = range.len();
         if count == 0 {
             return 0.0;
         }
-        let mut sum = 0.0;
-        for i in range {
-            let mut e = 0.0;
-            for (j, kj) in self.k.iter().enumerate() {
-                e += E[j] * kj[i];
-            }
-            let scale = self.atol[i] + self.rtol * self.y[i].abs().max(self.ynew[i].abs());
-            sum += (h * e / scale).powi(2);
-        }
+        let r = range;
+        let sum: f64 = self.sum[r.clone()]
+            .iter()
+            .zip(&self.atol[r.clone()])
+            .zip(self.y[r.clone()].iter().zip(&self.ynew[r]))
+            .map(|((e, atol), (y, ynew))| {
+                let scale = atol + self.rtol * y.abs().max(ynew.abs());
+                (h * e / scale).powi(2)
+            })
+            .sum();
         (sum / count as f64).sqrt()
     }
 
     fn build_dense(&mut self, h: f64) {
-        for i in 0..self.y.len() {
+        weighted_sum(&D, &self.k, &mut self.sum);
+        for (i, dense) in self.dense.iter_mut().enumerate() {
             let y0 = self.y[i];
             let dy = self.ynew[i] - y0;
             let bspl = h * self.k[0][i] - dy;
-            let mut d = 0.0;
-            for (j, kj) in self.k.iter().enumerate() {
-                d += D[j] * kj[i];
-            }
-            self.dense[i] = [y0, dy, bspl, dy - h * self.k[6][i] - bspl, h * d];
+            *dense = [y0, dy, bspl, dy - h * self.k[6][i] - bspl, h * self.sum[i]];
         }
     }
 
@@ -301,6 +299,20 @@ impl Dopri5 {
         let s1 = 1.0 - s;
         for (o, r) in out.iter_mut().zip(&self.dense) {
             *o = r[0] + s * (r[1] + s1 * (r[2] + s * (r[3] + s1 * r[4])));
+        }
+    }
+}
+
+/// `out[i]` = Σ_j c_j k_j\[i\] over the coefficients `c` (at least one),
+/// summed in the order of j: one contiguous pass per stage, which the
+/// compiler vectorises.
+fn weighted_sum(c: &[f64], k: &[Vec<f64>; 7], out: &mut [f64]) {
+    for (o, x) in out.iter_mut().zip(&k[0]) {
+        *o = c[0] * x;
+    }
+    for (cj, kj) in c.iter().zip(k).skip(1) {
+        for (o, x) in out.iter_mut().zip(kj) {
+            *o += cj * x;
         }
     }
 }
