@@ -378,7 +378,7 @@ define_params! {
     sensor_window: f64 = deg(60.0), "sensor.window", "rad", [deg(1.0), PI],
         "Half width of the planet-pass window: a planet's ring-mesh force reaches the sensor while within this angle of it";
     measurement_cutoff: f64 = 2000.0, "measurement.cutoff", "Hz", [0.0, 1e5],
-        "Cut-off (-3 dB) of the anti-alias low-pass every vibration output passes before it is sampled, an 8th-order Butterworth integrated with the model: flat to 1 % up to 0.784 times it, group delay 0.408 ms x 2 kHz / cut-off, and what lies above the Nyquist frequency of a sampling at 2.56 times it or faster folds in attenuated 100-fold or more (default 2 kHz: communication steps up to 1.95e-4 s); 0: point samples, no filter (up to 100 kHz: the steps bound themselves to a quarter of 1/(2 pi cut-off))";
+        "Cut-off (-3 dB) of the anti-alias low-pass every vibration output passes before it is sampled, an 8th-order Butterworth integrated with the model: flat to 1 % up to 0.784 times it, group delay 0.408 ms x 2 kHz / cut-off, and what lies above the Nyquist frequency of a sampling at 2.56 times it or faster folds in attenuated 100-fold or more (default 2 kHz: communication steps up to 1.95e-4 s); 0: point samples, no filter (up to 100 kHz: the steps bound themselves to 1/(2 pi cut-off), the filter states are error-controlled)";
     simulation_tolerance: f64 = 1e-6, "simulation.tolerance", "1", [1e-12, 1e-2],
         "Relative tolerance of the time integrator (embedded Runge–Kutta error control); the in-band error of the outputs (spectral lines and band-limited peaks below 10 kHz) is about 2500 times it (docs/benchmarks.md, In-band accuracy)";
     // Planet positions ------------------------------------------------------------
