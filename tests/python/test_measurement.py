@@ -26,7 +26,7 @@ from fmpy import simulate_fmu  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "PlanetaryGearbox.fmu"
-CUTOFF = 2000.0  # Hz: a band that 1e-4 s steps carry (Nyquist 5 kHz)
+CUTOFF = 2000.0  # Hz: the FMU's default chain, a band that 1e-4 s steps carry (Nyquist 5 kHz)
 ORDER = 8
 FINE = 400_000.0  # Hz
 SPAN = 0.3  # s
@@ -83,8 +83,11 @@ def butterworth(x):
 @needs_fmu
 @pytest.mark.parametrize("h", [1e-4, 5e-5])
 def test_what_a_master_reads_is_band_limited(fine, h):
-    res = simulate_fmu(str(FMU), stop_time=SPAN, step_size=h, output_interval=h,
-                       start_values={"measurement.cutoff": CUTOFF}, output=SIGNALS)
+    """With the FMU's default parameters (its chain at CUTOFF)."""
+    md = fmpy.read_model_description(str(FMU))
+    default = next(v for v in md.modelVariables if v.name == "measurement.cutoff")
+    assert float(default.start) == CUTOFF
+    res = simulate_fmu(str(FMU), stop_time=SPAN, step_size=h, output_interval=h, output=SIGNALS)
     t = res["time"][1:]
     keep = t >= START - 1e-12
     t = t[keep]
