@@ -75,7 +75,8 @@ def run_case(md, unzipdir, crack_item, torque, speed, settle, duration, step, to
         fmu.setReal([vr["measurement.cutoff"]], [cutoff])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    names = ["frequency.mesh", "frequency.carrier", "frequency.sun_fault", "analysis.sample_rate", "measurement.cutoff"]
+    names = ["frequency.mesh", "frequency.carrier", "frequency.sun_fault", "analysis.sample_rate", "measurement.cutoff",
+             "frequency.planet_bearing"]
     freqs = dict(zip(names, fmu.getReal([vr[n] for n in names])))
     step = step or 1.0 / freqs["analysis.sample_rate"]
     n_settle, n_rec = int(round(settle / step)), int(round(duration / step))
@@ -134,7 +135,7 @@ def main(argv=None):
     t, healthy, freqs, step = results["healthy"]
     _, cracked, _, _ = results["cracked sun"]
     fm, fc, fsf = freqs["frequency.mesh"], freqs["frequency.carrier"], freqs["frequency.sun_fault"]
-    cutoff = freqs["measurement.cutoff"]
+    cutoff, fb = freqs["measurement.cutoff"], freqs["frequency.planet_bearing"]
     print(f"mesh frequency {fm:.2f} Hz, carrier {fc:.3f} Hz, sun fault N(f_s - f_c) {fsf:.3f} Hz")
     print(f"{'peak velocity [mm/s]':<22}{'healthy':>10}{'cracked':>10}   paper (healthy / cracked)")
     peaks = {}
@@ -176,13 +177,19 @@ def main(argv=None):
         band = (f > 0.5 * fm) & (f < 2.5 * fm)
         ax.semilogy(f[band], 1e3 * a[band], lw=0.8, color="C0" if label == "healthy" else "C1")
         ax.set_ylim(1e-7, 1.0)
+        lo, hi = f[band][0], f[band][-1]
         for k in (1, 2):
             ax.axvline(k * fm, color="k", lw=0.6, ls="--")
-            for m in range(-4, 5):
-                if m:
-                    ax.axvline(k * fm + m * fsf, color="r", lw=0.4, alpha=0.5)
-        ax.set_title(f"{label}: amplitude spectrum of sun.rotating.vy ({args.duration:g} s record, Hann); "
-                     f"dashed: mesh harmonics, red: ± n·{fsf:.2f} Hz sun-fault side bands", fontsize=9)
+            # Side bands, labelled at two heights so that neighbours do not collide:
+            # F the crack meeting a planet, B the planet bearing's ball pass.
+            for family, spacing, colour, y, orders in (("F", fsf, "r", 0.25, 3), ("B", fb, "g", 0.03, 2)):
+                for m in range(-orders, orders + 1):
+                    x = k * fm + m * spacing
+                    if m and lo < x < hi:
+                        ax.axvline(x, color=colour, lw=0.4, alpha=0.5)
+                        ax.text(x, y, f"{family}{m:+d}", color=colour, fontsize=6, ha="center")
+        ax.set_title(f"{label}: sun.rotating.vy spectrum ({args.duration:g} s, Hann); dashed: f_m, 2 f_m; "
+                     f"F: ± n·{fsf:.2f} Hz crack passes; B: ± n·{fb:.2f} Hz planet bearing", fontsize=9)
         ax.set_ylabel("amplitude [mm/s], log")
         ax.grid(alpha=0.3, which="both")
     axes[-1].set_xlabel("frequency [Hz]")
