@@ -601,13 +601,13 @@ impl Instance {
     /// fmi2Warning, once, for a communication step longer than the
     /// measurement chain protects: its samples fold content into the band.
     fn check_protected_step(&mut self, h: f64) -> Status {
+        if self.warned_long_step {
+            return Status::Ok;
+        }
         let longest = self.s.run.as_ref().and_then(Run::longest_protected_step);
         let Some(longest) = longest.filter(|&l| h > l * (1.0 + 1e-9)) else {
             return Status::Ok;
         };
-        if self.warned_long_step {
-            return Status::Ok;
-        }
         self.warned_long_step = true;
         let cutoff = self.s.params.measurement_cutoff;
         self.log(

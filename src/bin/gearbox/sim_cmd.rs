@@ -81,11 +81,14 @@ fn with_chain(
     p.measurement_cutoff = asked;
     if asked > carried {
         match choice {
-            ChainChoice::Cutoff(_) => told.push(format!(
-                "--sample-rate {sample_rate} Hz cannot carry the {asked} Hz band of --cutoff: it needs {} Hz or more, or else what lies from {} Hz up folds onto the band attenuated less than a hundredfold (the widest band this rate carries is {carried:.1} Hz)",
-                AntiAlias::butterworth(asked).lowest_sample_rate_hz(),
-                sample_rate - AntiAlias::butterworth(asked).passband_edge_hz(),
-            )),
+            ChainChoice::Cutoff(_) => {
+                let band = AntiAlias::butterworth(asked);
+                told.push(format!(
+                    "--sample-rate {sample_rate} Hz cannot carry the {asked} Hz band of --cutoff: it needs {} Hz or more, or else what lies from {} Hz up folds onto the band attenuated less than a hundredfold (the widest band this rate carries is {carried:.1} Hz)",
+                    band.lowest_sample_rate_hz(),
+                    sample_rate - band.passband_edge_hz(),
+                ));
+            }
             ChainChoice::Configured | ChainChoice::Widest => {
                 told.push(format!(
                     "measurement.cutoff {asked} Hz lowered to {carried:.1} Hz, the widest band --sample-rate {sample_rate} Hz carries (--cutoff keeps a band, --raw records point samples)"
