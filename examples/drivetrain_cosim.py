@@ -142,6 +142,7 @@ def cosimulate(fmu_path, args):
         # The master step: by default the FMU's analysis.sample_rate inverse, at which
         # the outputs (the sensor's spectrogram below) resolve every mode.
         h = args.step or 1.0 / fmu.getReal([vr["analysis.sample_rate"]])[0]
+        cutoff = fmu.getReal([vr["measurement.cutoff"]])[0]
         n = int(round((args.hold + args.ramp + args.tail) / h))
         out_vrs = [vr[s] for s in ("output_torque", "output_speed", "sensor.acceleration", "mesh.sun_planet[1].force")]
         t_out, w_out, acc, f_sp = fmu.getReal(out_vrs)
@@ -182,8 +183,8 @@ def cosimulate(fmu_path, args):
         fmu.terminate()
         fmu.freeInstance()
     data = {name: rec[:, j] for j, name in enumerate(names)}
-    return data, {"ratio": ratio, "zs": zs, "zr": zr, "wall": wall, "steps": n, "step": h, "f_mesh0": f_mesh0,
-                  "J_total": J_total, "motor": motor, "load": load}
+    return data, {"ratio": ratio, "zs": zs, "zr": zr, "wall": wall, "steps": n, "step": h, "cutoff": cutoff,
+                  "f_mesh0": f_mesh0, "J_total": J_total, "motor": motor, "load": load}
 
 
 def spectrogram(ax, t, x, f_mesh, step, title, unit):
@@ -259,7 +260,7 @@ def plot(data, info, args, png):
 
     f_mesh = zs * zr / (zs + zr) * data["w_m"] / (2 * math.pi)
     spectrogram(axes[3], t, data["acc"], f_mesh, info["step"],
-                f"spectrogram of sensor.acceleration (every mode below {0.5 / info['step']:.0f} Hz resolved)",
+                f"spectrogram of sensor.acceleration (through the FMU's {info['cutoff']:.0f} Hz anti-alias chain)",
                 "(m/s²)²")
     spectrogram(axes[4], t, data["F_sp"], f_mesh, info["step"],
                 "spectrogram of mesh.sun_planet[1].force; dashed: 1, 2, 3 × f_m = z_s z_r/(z_s+z_r)·f_s", "N²")
