@@ -71,6 +71,8 @@ pub struct DynamicModel {
     backlash: [f64; 2],
     /// Mesh damping coefficients, sun–planet and ring–planet \[N·s/m\].
     mesh_damping: [f64; 2],
+    /// Compression over which a flank's damping switches on \[m\].
+    mesh_damping_depth: f64,
     /// Force law of each planet's bearing (pin in the planet, carrier frame):
     /// one per planet, since a linearised law has each planet's own point.
     planet_bearings: Vec<SupportLaw>,
@@ -134,6 +136,7 @@ impl DynamicModel {
             inv_mass: m.iter().map(|x| 1.0 / x).collect(),
             phase_trig,
             mesh_damping: damping.mesh,
+            mesh_damping_depth: p.mesh_damping_depth,
             planet_bearings: vec![planet_law; system.planets.len()],
             central_support: [
                 carrier_law,
@@ -511,16 +514,9 @@ impl DynamicModel {
                 let c = self.mesh_damping[m];
                 let drive_compression = drive.of(q) - e_drive;
                 let coast_compression = -coast.of(q) - self.backlash[m] - e_coast;
-                let push_drive = if drive_compression > 0.0 {
-                    (k_drive * drive_compression + c * drive.of(v)).max(0.0)
-                } else {
-                    0.0
-                };
-                let push_coast = if coast_compression > 0.0 {
-                    (k_coast * coast_compression - c * coast.of(v)).max(0.0)
-                } else {
-                    0.0
-                };
+                let depth = self.mesh_damping_depth;
+                let push_drive = flank_push(k_drive, c, depth, drive_compression, drive.of(v));
+                let push_coast = flank_push(k_coast, c, depth, coast_compression, -coast.of(v));
                 drive.add_to(f, -push_drive);
                 coast.add_to(f, push_coast);
                 if let Some(pr) = probe.as_deref_mut() {
@@ -892,6 +888,24 @@ const MAX_DOFS: usize = 45;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The push \[N\] of a flank of stiffness `k` \[N/m\] and full damping `c`
+/// \[N·s/m\] at `compression` δ \[m\] and compression rate δ̇ \[m/s\]:
+/// k δ + c s(δ/d) δ̇ while δ > 0 and that is positive, none otherwise, where
+/// s is the cubic step 3x² − 2x³ (s = 1 from x = 1) over the `depth` d.
+/// With the damper switched fully on at first touch (s = 1), the push would
+/// jump to c δ̇ there and a lightly pressed flank would be thrown off again
+/// at once, in hops shorter each time without end (a Zeno sequence a
+/// step-size-controlled solver follows with nanosecond steps); with the
+/// onset the push is continuous and such a flank comes to rest on it.
+/// Loaded flanks (δ ≫ d) keep the linear law k δ + c δ̇.
+fn flank_push(k: f64, c: f64, depth: f64, compression: f64, rate: f64) -> f64 {
+    if compression <= 0.0 {
+        return 0.0;
+    }
+    let x = (compression / depth).min(1.0);
+    (k * compression + c * x * x * (3.0 - 2.0 * x) * rate).max(0.0)
 }
 
 /// What one flank in contact stores and dissipates.

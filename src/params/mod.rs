@@ -369,6 +369,8 @@ define_params! {
     // Damping and excitation ----------------------------------------------------
     mesh_damping_ratio: f64 = 0.15, "mesh.damping_ratio", "1", [0.0, 1.0],
         "Viscous damping ratio of each mesh: c = 2ζ√(k̄ m_e) with m_e the pair's equivalent mass along the line of action";
+    mesh_damping_depth: f64 = 1e-8, "mesh.damping_depth", "m", [1e-10, 1e-6],
+        "Compression over which a flank's damping grows from none to its full value (a smooth cubic step, as in a multibody code's impact contact): the push starts from zero where a flank meets, so a mesh unloaded in its backlash settles on a flank instead of bouncing off a damper switched fully on in ever shorter hops (which stalls the step-size control); 10 nm is 1/70 to 1/90 of a flank's static deflection at 30 N.m (0.70 um ring-planet, 0.93 um sun-planet)";
     bearing_damping_ratio: f64 = 0.1, "bearing.damping_ratio", "1", [0.0, 1.0],
         "Viscous damping ratio of each support (bearings, ring mounting, torsional supports): c = 2ζ√(k m) (default 0.1: bearings with the bolted joint of the ring's mount, the top of the range examples/calibrate_paper.py searches and its best)";
     mesh_transmission_error: f64 = 1.0e-6, "mesh.transmission_error", "m", [-1e-3, 1e-3],
