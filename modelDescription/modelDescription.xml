@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{5094665f-f25d-0f19-d66c-1ccc8d84b70c}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanetaryGearbox" guid="{edb60245-8d3c-bfc3-f216-5c699cb3766c}" description="Planetary gearbox vibration: 18-DOF-class translational-torsional lumped model with potential-energy mesh stiffness, tooth-root crack and Hertzian ball bearings" author="planetary_gearbox developers" version="0.1.0" license="MIT" generationTool="planetary_gearbox fmu_build 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanetaryGearbox" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -208,520 +208,522 @@
     <ScalarVariable name="measurement.cutoff" valueReference="45" description="Cut-off (-3 dB) of the anti-alias low-pass every vibration output passes before it is sampled, an 8th-order Butterworth integrated with the model: flat to 1 % up to 0.784 times it, group delay 0.408 ms x 2 kHz / cut-off, and what lies above the Nyquist frequency of a sampling at 2.56 times it or faster folds in attenuated 100-fold or more (default 2 kHz: communication steps up to 1.95e-4 s); 0: point samples, no filter (up to 100 kHz: the steps bound themselves to 1/(2 pi cut-off), the filter states are error-controlled)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="2e3" min="0e0" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="simulation.tolerance" valueReference="46" description="Relative tolerance of the time integrator (embedded Runge–Kutta error control); the in-band error of the outputs (spectral lines and band-limited peaks below 10 kHz) is about 2500 times it (docs/benchmarks.md, In-band accuracy)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ports.cutoff" valueReference="46" description="Cut-off (-3 dB) of the anti-alias low-pass the port outputs (the shaft ends&apos; torques and speeds) pass, the same 8th-order Butterworth as measurement.cutoff&apos;s with its own cut-off; 0 (default): point values, for a master coupling the ports mechanically at fine steps, where a filter&apos;s delay would destabilise the loop; at a long step h set it to 0.15/h with torque ports (150 Hz at 1e-3 s: a controller closed over the speeds would feed back the drivetrain&apos;s modes and mesh lines folded from about the Nyquist frequency) and 0.25/h with speed ports (docs/fmu.md, Coupling at long steps)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="0e0" min="0e0" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.tolerance" valueReference="47" description="Relative tolerance of the time integrator (embedded Runge–Kutta error control); the in-band error of the outputs (spectral lines and band-limited peaks below 10 kHz) is about 2500 times it (docs/benchmarks.md, In-band accuracy)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="1e-12" max="1e-2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.spacing" valueReference="47" description="Planet positions: equal (2π(n−1)/N) or given (planet[n].angle) (codes: 1 equal, 2 given)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet.spacing" valueReference="48" description="Planet positions: equal (2π(n−1)/N) or given (planet[n].angle) (codes: 1 equal, 2 given)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].angle" valueReference="48" description="Position angle of planet 1 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet[1].angle" valueReference="49" description="Position angle of planet 1 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="6.283185307179586e0"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].angle" valueReference="49" description="Position angle of planet 2 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet[2].angle" valueReference="50" description="Position angle of planet 2 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="6.283185307179586e0"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].angle" valueReference="50" description="Position angle of planet 3 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet[3].angle" valueReference="51" description="Position angle of planet 3 in the carrier when planet.spacing = given (config: planet.angles = [..])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="6.283185307179586e0"/>
     </ScalarVariable>
-    <ScalarVariable name="crack.gear" valueReference="51" description="Gear with a tooth-root crack: none, sun, planet or ring (codes: 1 none, 2 sun, 3 planet, 4 ring)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="crack.gear" valueReference="52" description="Gear with a tooth-root crack: none, sun, planet or ring (codes: 1 none, 2 sun, 3 planet, 4 ring)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="4"/>
     </ScalarVariable>
-    <ScalarVariable name="crack.tooth" valueReference="52" description="Index of the cracked tooth on that gear (0 = the tooth in contact with planet 1 at t = 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="crack.tooth" valueReference="53" description="Index of the cracked tooth on that gear (0 = the tooth in contact with planet 1 at t = 0)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="999"/>
     </ScalarVariable>
-    <ScalarVariable name="crack.planet" valueReference="53" description="Which planet carries the crack when crack.gear = planet" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="crack.planet" valueReference="54" description="Which planet carries the crack when crack.gear = planet" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="12"/>
     </ScalarVariable>
-    <ScalarVariable name="crack.depth" valueReference="54" description="Crack depth q along the crack line from the root" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="crack.depth" valueReference="55" description="Crack depth q along the crack line from the root" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.8e-3" min="0e0" max="5e-2"/>
     </ScalarVariable>
-    <ScalarVariable name="crack.angle" valueReference="55" description="Crack angle nu between the crack line and the tooth centre line" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="crack.angle" valueReference="56" description="Crack angle nu between the crack line and the tooth centre line" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.0471975511965976e0" min="0e0" max="1.5707963267948966e0"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.youngs_modulus" valueReference="56" description="Young&apos;s modulus of balls and races" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.youngs_modulus" valueReference="57" description="Young&apos;s modulus of balls and races" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="2.08e11" min="1e9" max="1e12"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.poisson_ratio" valueReference="57" description="Poisson&apos;s ratio of balls and races" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.poisson_ratio" valueReference="58" description="Poisson&apos;s ratio of balls and races" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="3e-1" min="0e0" max="4.9e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.density" valueReference="58" description="Density of the balls (their centrifugal force)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.density" valueReference="59" description="Density of the balls (their centrifugal force)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" start="7.8e3" min="1e2" max="3e4"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.bearing.balls" valueReference="59" description="Number of balls of the sun (input shaft) bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sun.bearing.balls" valueReference="60" description="Number of balls of the sun (input shaft) bearing" causality="parameter" variability="fixed" initial="exact">
       <Integer start="9" min="3" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.bearing.ball_diameter" valueReference="60" description="Ball diameter of the sun bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sun.bearing.ball_diameter" valueReference="61" description="Ball diameter of the sun bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="7.94e-3" min="5e-4" max="2e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.bearing.pitch_diameter" valueReference="61" description="Pitch diameter of the sun bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sun.bearing.pitch_diameter" valueReference="62" description="Pitch diameter of the sun bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.904e-2" min="2e-3" max="2e0"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.bearing.contact_angle" valueReference="62" description="Contact angle of the sun bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sun.bearing.contact_angle" valueReference="63" description="Contact angle of the sun bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="7.853981633974483e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.bearing.conformity" valueReference="63" description="Groove conformity f = groove radius / ball diameter, both races, sun bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sun.bearing.conformity" valueReference="64" description="Groove conformity f = groove radius / ball diameter, both races, sun bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="5.2e-1" min="5.05e-1" max="6e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.bearing.clearance" valueReference="64" description="Diametral (radial internal) clearance of the sun bearing; negative is a preload (default: a light preload, as a shaft bearing carrying little more than its shaft&apos;s weight is mounted; with the carrier&apos;s, it puts the lowest mode at the paper&apos;s 1104 Hz)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sun.bearing.clearance" valueReference="65" description="Diametral (radial internal) clearance of the sun bearing; negative is a preload (default: a light preload, as a shaft bearing carrying little more than its shaft&apos;s weight is mounted; with the carrier&apos;s, it puts the lowest mode at the paper&apos;s 1104 Hz)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-2e-6" min="-5e-5" max="2e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.balls" valueReference="65" description="Number of balls of each planet bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet.bearing.balls" valueReference="66" description="Number of balls of each planet bearing" causality="parameter" variability="fixed" initial="exact">
       <Integer start="12" min="3" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.ball_diameter" valueReference="66" description="Ball diameter of the planet bearings (default 11/64 in)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet.bearing.ball_diameter" valueReference="67" description="Ball diameter of the planet bearings (default 11/64 in)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="4.366e-3" min="5e-4" max="2e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.pitch_diameter" valueReference="67" description="Pitch diameter of the planet bearings (default: D/d_m = 0.2351, which with 12 balls puts the ball passes over the loaded inner ring at the paper&apos;s 118.1 Hz)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet.bearing.pitch_diameter" valueReference="68" description="Pitch diameter of the planet bearings (default: D/d_m = 0.2351, which with 12 balls puts the ball passes over the loaded inner ring at the paper&apos;s 118.1 Hz)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.857e-2" min="2e-3" max="2e0"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.contact_angle" valueReference="68" description="Contact angle of the planet bearings" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet.bearing.contact_angle" valueReference="69" description="Contact angle of the planet bearings" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="7.853981633974483e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.conformity" valueReference="69" description="Groove conformity of the planet bearings" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet.bearing.conformity" valueReference="70" description="Groove conformity of the planet bearings" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="5.2e-1" min="5.05e-1" max="6e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="planet.bearing.clearance" valueReference="70" description="Diametral clearance of the planet bearings; negative is a preload" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="planet.bearing.clearance" valueReference="71" description="Diametral clearance of the planet bearings; negative is a preload" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1e-5" min="-5e-5" max="2e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.bearing.balls" valueReference="71" description="Number of balls of the carrier (output shaft) bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="carrier.bearing.balls" valueReference="72" description="Number of balls of the carrier (output shaft) bearing" causality="parameter" variability="fixed" initial="exact">
       <Integer start="9" min="3" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.bearing.ball_diameter" valueReference="72" description="Ball diameter of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="carrier.bearing.ball_diameter" valueReference="73" description="Ball diameter of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.1112e-2" min="5e-4" max="2e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.bearing.pitch_diameter" valueReference="73" description="Pitch diameter of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="carrier.bearing.pitch_diameter" valueReference="74" description="Pitch diameter of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="5.35e-2" min="2e-3" max="2e0"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.bearing.contact_angle" valueReference="74" description="Contact angle of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="carrier.bearing.contact_angle" valueReference="75" description="Contact angle of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0e0" min="0e0" max="7.853981633974483e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.bearing.conformity" valueReference="75" description="Groove conformity of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="carrier.bearing.conformity" valueReference="76" description="Groove conformity of the carrier bearing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="5.2e-1" min="5.05e-1" max="6e-1"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.bearing.clearance" valueReference="76" description="Diametral clearance of the carrier bearing; negative is a preload (default: a light preload, as the sun bearing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="carrier.bearing.clearance" valueReference="77" description="Diametral clearance of the carrier bearing; negative is a preload (default: a light preload, as the sun bearing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1e-6" min="-5e-5" max="2e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="operating.gravity" valueReference="77" description="Gravitational acceleration along -y of the housing (the static load of the central members&apos; bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="operating.gravity" valueReference="78" description="Gravitational acceleration along -y of the housing (the static load of the central members&apos; bearings)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81e0" min="0e0" max="1e2"/>
     </ScalarVariable>
-    <ScalarVariable name="input_torque" valueReference="78" description="torque on the sun (input shaft)" causality="input" variability="continuous">
+    <ScalarVariable name="input_torque" valueReference="79" description="torque on the sun (input shaft)" causality="input" variability="continuous">
       <Real unit="N.m" start="3e1" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="input_speed" valueReference="79" description="speed of the sun (input shaft); the ring is fixed" causality="input" variability="continuous">
+    <ScalarVariable name="input_speed" valueReference="80" description="speed of the sun (input shaft); the ring is fixed" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="1.0471975511965977e2" min="-2e3" max="2e3"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.x" valueReference="80" description="sun displacement x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.x" valueReference="81" description="sun displacement x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.y" valueReference="81" description="sun displacement y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.y" valueReference="82" description="sun displacement y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.vx" valueReference="82" description="sun velocity x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.vx" valueReference="83" description="sun velocity x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.vy" valueReference="83" description="sun velocity y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.vy" valueReference="84" description="sun velocity y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.ax" valueReference="84" description="sun acceleration x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.ax" valueReference="85" description="sun acceleration x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.ay" valueReference="85" description="sun acceleration y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.ay" valueReference="86" description="sun acceleration y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.theta" valueReference="86" description="sun torsional vibration angle about the nominal rotation, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.theta" valueReference="87" description="sun torsional vibration angle about the nominal rotation, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.omega" valueReference="87" description="sun torsional vibration speed, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.omega" valueReference="88" description="sun torsional vibration speed, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.alpha" valueReference="88" description="sun torsional vibration acceleration, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.alpha" valueReference="89" description="sun torsional vibration acceleration, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.x" valueReference="89" description="ring displacement x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.x" valueReference="90" description="ring displacement x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.y" valueReference="90" description="ring displacement y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.y" valueReference="91" description="ring displacement y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.vx" valueReference="91" description="ring velocity x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.vx" valueReference="92" description="ring velocity x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.vy" valueReference="92" description="ring velocity y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.vy" valueReference="93" description="ring velocity y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.ax" valueReference="93" description="ring acceleration x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.ax" valueReference="94" description="ring acceleration x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.ay" valueReference="94" description="ring acceleration y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.ay" valueReference="95" description="ring acceleration y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.theta" valueReference="95" description="ring torsional vibration angle about the nominal rotation, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.theta" valueReference="96" description="ring torsional vibration angle about the nominal rotation, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.omega" valueReference="96" description="ring torsional vibration speed, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.omega" valueReference="97" description="ring torsional vibration speed, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.alpha" valueReference="97" description="ring torsional vibration acceleration, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.alpha" valueReference="98" description="ring torsional vibration acceleration, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.x" valueReference="98" description="carrier displacement x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.x" valueReference="99" description="carrier displacement x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.y" valueReference="99" description="carrier displacement y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.y" valueReference="100" description="carrier displacement y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.vx" valueReference="100" description="carrier velocity x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.vx" valueReference="101" description="carrier velocity x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.vy" valueReference="101" description="carrier velocity y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.vy" valueReference="102" description="carrier velocity y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.ax" valueReference="102" description="carrier acceleration x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.ax" valueReference="103" description="carrier acceleration x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.ay" valueReference="103" description="carrier acceleration y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.ay" valueReference="104" description="carrier acceleration y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.theta" valueReference="104" description="carrier torsional vibration angle about the nominal rotation, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.theta" valueReference="105" description="carrier torsional vibration angle about the nominal rotation, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.omega" valueReference="105" description="carrier torsional vibration speed, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.omega" valueReference="106" description="carrier torsional vibration speed, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="carrier.alpha" valueReference="106" description="carrier torsional vibration acceleration, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carrier.alpha" valueReference="107" description="carrier torsional vibration acceleration, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.rotating.vx" valueReference="107" description="sun velocity x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.rotating.vx" valueReference="108" description="sun velocity x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sun.rotating.vy" valueReference="108" description="sun velocity y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sun.rotating.vy" valueReference="109" description="sun velocity y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.rotating.vx" valueReference="109" description="ring velocity x in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.rotating.vx" valueReference="110" description="ring velocity x in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.rotating.vy" valueReference="110" description="ring velocity y in the carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.rotating.vy" valueReference="111" description="ring velocity y in the carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].x" valueReference="111" description="planet 1 displacement x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].x" valueReference="112" description="planet 1 displacement x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].y" valueReference="112" description="planet 1 displacement y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].y" valueReference="113" description="planet 1 displacement y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].vx" valueReference="113" description="planet 1 velocity x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].vx" valueReference="114" description="planet 1 velocity x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].vy" valueReference="114" description="planet 1 velocity y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].vy" valueReference="115" description="planet 1 velocity y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].ax" valueReference="115" description="planet 1 acceleration x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].ax" valueReference="116" description="planet 1 acceleration x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].ay" valueReference="116" description="planet 1 acceleration y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].ay" valueReference="117" description="planet 1 acceleration y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].theta" valueReference="117" description="planet 1 torsional vibration angle about the nominal rotation, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].theta" valueReference="118" description="planet 1 torsional vibration angle about the nominal rotation, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].omega" valueReference="118" description="planet 1 torsional vibration speed, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].omega" valueReference="119" description="planet 1 torsional vibration speed, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[1].alpha" valueReference="119" description="planet 1 torsional vibration acceleration, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[1].alpha" valueReference="120" description="planet 1 torsional vibration acceleration, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].x" valueReference="120" description="planet 2 displacement x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].x" valueReference="121" description="planet 2 displacement x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].y" valueReference="121" description="planet 2 displacement y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].y" valueReference="122" description="planet 2 displacement y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].vx" valueReference="122" description="planet 2 velocity x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].vx" valueReference="123" description="planet 2 velocity x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].vy" valueReference="123" description="planet 2 velocity y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].vy" valueReference="124" description="planet 2 velocity y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].ax" valueReference="124" description="planet 2 acceleration x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].ax" valueReference="125" description="planet 2 acceleration x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].ay" valueReference="125" description="planet 2 acceleration y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].ay" valueReference="126" description="planet 2 acceleration y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].theta" valueReference="126" description="planet 2 torsional vibration angle about the nominal rotation, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].theta" valueReference="127" description="planet 2 torsional vibration angle about the nominal rotation, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].omega" valueReference="127" description="planet 2 torsional vibration speed, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].omega" valueReference="128" description="planet 2 torsional vibration speed, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[2].alpha" valueReference="128" description="planet 2 torsional vibration acceleration, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[2].alpha" valueReference="129" description="planet 2 torsional vibration acceleration, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].x" valueReference="129" description="planet 3 displacement x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].x" valueReference="130" description="planet 3 displacement x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].y" valueReference="130" description="planet 3 displacement y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].y" valueReference="131" description="planet 3 displacement y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].vx" valueReference="131" description="planet 3 velocity x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].vx" valueReference="132" description="planet 3 velocity x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].vy" valueReference="132" description="planet 3 velocity y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].vy" valueReference="133" description="planet 3 velocity y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].ax" valueReference="133" description="planet 3 acceleration x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].ax" valueReference="134" description="planet 3 acceleration x (radial), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].ay" valueReference="134" description="planet 3 acceleration y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].ay" valueReference="135" description="planet 3 acceleration y (tangential), carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].theta" valueReference="135" description="planet 3 torsional vibration angle about the nominal rotation, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].theta" valueReference="136" description="planet 3 torsional vibration angle about the nominal rotation, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].omega" valueReference="136" description="planet 3 torsional vibration speed, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].omega" valueReference="137" description="planet 3 torsional vibration speed, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="planet[3].alpha" valueReference="137" description="planet 3 torsional vibration acceleration, carrier frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="planet[3].alpha" valueReference="138" description="planet 3 torsional vibration acceleration, carrier frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[1].force" valueReference="138" description="sun_planet mesh force of planet 1 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[1].force" valueReference="139" description="sun_planet mesh force of planet 1 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[1].stiffness" valueReference="139" description="current sun_planet mesh stiffness of planet 1, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[1].stiffness" valueReference="140" description="current sun_planet mesh stiffness of planet 1, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[1].contact" valueReference="140" description="sun_planet mesh contact of planet 1: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[1].contact" valueReference="141" description="sun_planet mesh contact of planet 1: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[1].force" valueReference="141" description="ring_planet mesh force of planet 1 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[1].force" valueReference="142" description="ring_planet mesh force of planet 1 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[1].stiffness" valueReference="142" description="current ring_planet mesh stiffness of planet 1, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[1].stiffness" valueReference="143" description="current ring_planet mesh stiffness of planet 1, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[1].contact" valueReference="143" description="ring_planet mesh contact of planet 1: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[1].contact" valueReference="144" description="ring_planet mesh contact of planet 1: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[2].force" valueReference="144" description="sun_planet mesh force of planet 2 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[2].force" valueReference="145" description="sun_planet mesh force of planet 2 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[2].stiffness" valueReference="145" description="current sun_planet mesh stiffness of planet 2, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[2].stiffness" valueReference="146" description="current sun_planet mesh stiffness of planet 2, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[2].contact" valueReference="146" description="sun_planet mesh contact of planet 2: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[2].contact" valueReference="147" description="sun_planet mesh contact of planet 2: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[2].force" valueReference="147" description="ring_planet mesh force of planet 2 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[2].force" valueReference="148" description="ring_planet mesh force of planet 2 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[2].stiffness" valueReference="148" description="current ring_planet mesh stiffness of planet 2, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[2].stiffness" valueReference="149" description="current ring_planet mesh stiffness of planet 2, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[2].contact" valueReference="149" description="ring_planet mesh contact of planet 2: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[2].contact" valueReference="150" description="ring_planet mesh contact of planet 2: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[3].force" valueReference="150" description="sun_planet mesh force of planet 3 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[3].force" valueReference="151" description="sun_planet mesh force of planet 3 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[3].stiffness" valueReference="151" description="current sun_planet mesh stiffness of planet 3, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[3].stiffness" valueReference="152" description="current sun_planet mesh stiffness of planet 3, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.sun_planet[3].contact" valueReference="152" description="sun_planet mesh contact of planet 3: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.sun_planet[3].contact" valueReference="153" description="sun_planet mesh contact of planet 3: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[3].force" valueReference="153" description="ring_planet mesh force of planet 3 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[3].force" valueReference="154" description="ring_planet mesh force of planet 3 along the drive line of action (negative: the coast flank pushes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[3].stiffness" valueReference="154" description="current ring_planet mesh stiffness of planet 3, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[3].stiffness" valueReference="155" description="current ring_planet mesh stiffness of planet 3, of the flank(s) in contact (0 when separated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh.ring_planet[3].contact" valueReference="155" description="ring_planet mesh contact of planet 3: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mesh.ring_planet[3].contact" valueReference="156" description="ring_planet mesh contact of planet 3: 1 drive flank, -1 coast flank, 0 separated (in the backlash), 2 both flanks" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[1].fx" valueReference="156" description="planet 1 bearing force on its pin, radial" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[1].fx" valueReference="157" description="planet 1 bearing force on its pin, radial" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[1].fy" valueReference="157" description="planet 1 bearing force on its pin, tangential" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[1].fy" valueReference="158" description="planet 1 bearing force on its pin, tangential" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[2].fx" valueReference="158" description="planet 2 bearing force on its pin, radial" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[2].fx" valueReference="159" description="planet 2 bearing force on its pin, radial" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[2].fy" valueReference="159" description="planet 2 bearing force on its pin, tangential" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[2].fy" valueReference="160" description="planet 2 bearing force on its pin, tangential" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[3].fx" valueReference="160" description="planet 3 bearing force on its pin, radial" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[3].fx" valueReference="161" description="planet 3 bearing force on its pin, radial" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[3].fy" valueReference="161" description="planet 3 bearing force on its pin, tangential" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[3].fy" valueReference="162" description="planet 3 bearing force on its pin, tangential" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.sun.fx" valueReference="162" description="sun support force on the housing, x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.sun.fx" valueReference="163" description="sun support force on the housing, x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.sun.fy" valueReference="163" description="sun support force on the housing, y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.sun.fy" valueReference="164" description="sun support force on the housing, y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.ring.fx" valueReference="164" description="ring support force on the housing, x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.ring.fx" valueReference="165" description="ring support force on the housing, x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.ring.fy" valueReference="165" description="ring support force on the housing, y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.ring.fy" valueReference="166" description="ring support force on the housing, y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.carrier.fx" valueReference="166" description="carrier support force on the housing, x, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.carrier.fx" valueReference="167" description="carrier support force on the housing, x, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.carrier.fy" valueReference="167" description="carrier support force on the housing, y, housing frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.carrier.fy" valueReference="168" description="carrier support force on the housing, y, housing frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[1].loaded_balls" valueReference="168" description="number of balls of the planet 1 bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[1].loaded_balls" valueReference="169" description="number of balls of the planet 1 bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[1].max_ball_load" valueReference="169" description="largest inner-race ball load of the planet 1 bearing" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[1].max_ball_load" valueReference="170" description="largest inner-race ball load of the planet 1 bearing" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[2].loaded_balls" valueReference="170" description="number of balls of the planet 2 bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[2].loaded_balls" valueReference="171" description="number of balls of the planet 2 bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[2].max_ball_load" valueReference="171" description="largest inner-race ball load of the planet 2 bearing" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[2].max_ball_load" valueReference="172" description="largest inner-race ball load of the planet 2 bearing" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[3].loaded_balls" valueReference="172" description="number of balls of the planet 3 bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[3].loaded_balls" valueReference="173" description="number of balls of the planet 3 bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet[3].max_ball_load" valueReference="173" description="largest inner-race ball load of the planet 3 bearing" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet[3].max_ball_load" valueReference="174" description="largest inner-race ball load of the planet 3 bearing" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.sun.loaded_balls" valueReference="174" description="number of balls of the sun bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.sun.loaded_balls" valueReference="175" description="number of balls of the sun bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.sun.max_ball_load" valueReference="175" description="largest inner-race ball load of the sun bearing" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.sun.max_ball_load" valueReference="176" description="largest inner-race ball load of the sun bearing" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.carrier.loaded_balls" valueReference="176" description="number of balls of the carrier bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.carrier.loaded_balls" valueReference="177" description="number of balls of the carrier bearing in contact with the inner race" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.carrier.max_ball_load" valueReference="177" description="largest inner-race ball load of the carrier bearing" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.carrier.max_ball_load" valueReference="178" description="largest inner-race ball load of the carrier bearing" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.planet.stiffness" valueReference="178" description="current radial stiffness of the planet bearing along its load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.planet.stiffness" valueReference="179" description="current radial stiffness of the planet bearing along its load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.sun.stiffness" valueReference="179" description="current radial stiffness of the sun bearing along its load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.sun.stiffness" valueReference="180" description="current radial stiffness of the sun bearing along its load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="bearing.carrier.stiffness" valueReference="180" description="current radial stiffness of the carrier bearing along its load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bearing.carrier.stiffness" valueReference="181" description="current radial stiffness of the carrier bearing along its load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor.acceleration" valueReference="181" description="radial housing acceleration at the sensor, with the planet-pass transmission path" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sensor.acceleration" valueReference="182" description="radial housing acceleration at the sensor, with the planet-pass transmission path" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="output_torque" valueReference="182" description="torque the carrier delivers to the load: its planets&apos; bearings&apos; torque on its pins less its own nominal inertia torque (speed prescribed), the output shaft&apos;s torque (speed ports)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_torque" valueReference="183" description="torque the carrier delivers to the load: its planets&apos; bearings&apos; torque on its pins less its own nominal inertia torque (speed prescribed), the output shaft&apos;s torque (speed ports)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="output_speed" valueReference="183" description="carrier (output) speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="output_speed" valueReference="184" description="carrier (output) speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="power.input" valueReference="184" description="power into the gearbox through the input shaft: input torque times the sun&apos;s speed (speed ports: times the input shaft&apos;s far-end speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.input" valueReference="185" description="power into the gearbox through the input shaft: input torque times the sun&apos;s speed (speed ports: times the input shaft&apos;s far-end speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="power.output" valueReference="185" description="power out through the output shaft: output (or load) torque times the carrier&apos;s speed (speed ports: times the output shaft&apos;s far-end speed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.output" valueReference="186" description="power out through the output shaft: output (or load) torque times the carrier&apos;s speed (speed ports: times the output shaft&apos;s far-end speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="power.loss" valueReference="186" description="power dissipated inside: every mesh, bearing, mount and support damper (speed ports: and the shafts&apos; dampers)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="187" description="power dissipated inside: every mesh, bearing, mount and support damper (speed ports: and the shafts&apos; dampers)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="187" description="kinetic energy of every body in the housing frame plus the potential energy of every mesh, bearing, mount and support and of the weight (speed ports: and of the shafts&apos; twist)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="188" description="kinetic energy of every body in the housing frame plus the potential energy of every mesh, bearing, mount and support and of the weight (speed ports: and of the shafts&apos; twist)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.rms" valueReference="188" description="RMS of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="indicator.rms" valueReference="189" description="RMS of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.peak" valueReference="189" description="peak |sensor.acceleration| over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="indicator.peak" valueReference="190" description="peak |sensor.acceleration| over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.crest_factor" valueReference="190" description="crest factor of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="indicator.crest_factor" valueReference="191" description="crest factor of sensor.acceleration over the last carrier revolution" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.kurtosis" valueReference="191" description="kurtosis of sensor.acceleration over the last carrier revolution (3 for Gaussian noise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="indicator.kurtosis" valueReference="192" description="kurtosis of sensor.acceleration over the last carrier revolution (3 for Gaussian noise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[1]" valueReference="192" description="natural frequency 1 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[1]" valueReference="193" description="natural frequency 1 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[2]" valueReference="193" description="natural frequency 2 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[2]" valueReference="194" description="natural frequency 2 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[3]" valueReference="194" description="natural frequency 3 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[3]" valueReference="195" description="natural frequency 3 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[4]" valueReference="195" description="natural frequency 4 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[4]" valueReference="196" description="natural frequency 4 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[5]" valueReference="196" description="natural frequency 5 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[5]" valueReference="197" description="natural frequency 5 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[6]" valueReference="197" description="natural frequency 6 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[6]" valueReference="198" description="natural frequency 6 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[7]" valueReference="198" description="natural frequency 7 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[7]" valueReference="199" description="natural frequency 7 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[8]" valueReference="199" description="natural frequency 8 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[8]" valueReference="200" description="natural frequency 8 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[9]" valueReference="200" description="natural frequency 9 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[9]" valueReference="201" description="natural frequency 9 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[10]" valueReference="201" description="natural frequency 10 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[10]" valueReference="202" description="natural frequency 10 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[11]" valueReference="202" description="natural frequency 11 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[11]" valueReference="203" description="natural frequency 11 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[12]" valueReference="203" description="natural frequency 12 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[12]" valueReference="204" description="natural frequency 12 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[13]" valueReference="204" description="natural frequency 13 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[13]" valueReference="205" description="natural frequency 13 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[14]" valueReference="205" description="natural frequency 14 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[14]" valueReference="206" description="natural frequency 14 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[15]" valueReference="206" description="natural frequency 15 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[15]" valueReference="207" description="natural frequency 15 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[16]" valueReference="207" description="natural frequency 16 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[16]" valueReference="208" description="natural frequency 16 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[17]" valueReference="208" description="natural frequency 17 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[17]" valueReference="209" description="natural frequency 17 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.frequency[18]" valueReference="209" description="natural frequency 18 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modal.frequency[18]" valueReference="210" description="natural frequency 18 at rest, ascending" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.mesh" valueReference="210" description="mesh frequency z_s z_r/(z_s + z_r) f_s, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.mesh" valueReference="211" description="mesh frequency z_s z_r/(z_s + z_r) f_s, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.carrier" valueReference="211" description="carrier rotation frequency, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.carrier" valueReference="212" description="carrier rotation frequency, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.sun_fault" valueReference="212" description="sun fault frequency N (f_s - f_c): a sun tooth meeting the planets, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.sun_fault" valueReference="213" description="sun fault frequency N (f_s - f_c): a sun tooth meeting the planets, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.planet_pass" valueReference="213" description="planet-pass frequency N f_c, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.planet_pass" valueReference="214" description="planet-pass frequency N f_c, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="frequency.planet_bearing" valueReference="214" description="planet bearing ball-pass frequency over its loaded inner ring, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="frequency.planet_bearing" valueReference="215" description="planet bearing ball-pass frequency over its loaded inner ring, at the initial input speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="analysis.sample_rate" valueReference="215" description="sample rate resolving every mode (2.5 times the highest natural frequency, rounded up to a whole kHz): the running indicators sample sensor.acceleration at it, and communication steps of its inverse or shorter resolve the outputs in time (longer ones fold the top modes onto lower frequencies)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="analysis.sample_rate" valueReference="216" description="sample rate resolving every mode (2.5 times the highest natural frequency, rounded up to a whole kHz): the running indicators sample sensor.acceleration at it, and communication steps of its inverse or shorter resolve the outputs in time (longer ones fold the top modes onto lower frequencies)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
@@ -833,9 +835,9 @@
       <Unknown index="190" dependencies=""/>
       <Unknown index="191" dependencies=""/>
       <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
@@ -971,6 +973,7 @@
       <Unknown index="214"/>
       <Unknown index="215"/>
       <Unknown index="216"/>
+      <Unknown index="217"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,4 +1,4 @@
-//! A communication step longer than the measurement chain protects: one
+//! A communication step longer than the anti-alias filters protect: one
 //! fmi2Warning per instance (again after fmi2Reset), whose message names the
 //! cut-off that step needs; steps the chain protects, or a chain set for the
 //! step, stay fmi2OK (docs/fmu.md, "Communication steps and the measurement
@@ -27,7 +27,7 @@ fn run(f: &Fmu, h: f64, steps: usize) -> (Vec<i32>, Vec<(i32, String)>) {
         .env
         .since(from)
         .into_iter()
-        .filter(|(_, _, m)| m.contains("measurement chain"))
+        .filter(|(_, _, m)| m.contains("anti-alias filters"))
         .map(|(s, _, m)| (s, m))
         .collect();
     (statuses, messages)
@@ -75,4 +75,28 @@ fn protected_steps_and_a_chain_set_for_the_step_stay_ok() {
     let (statuses, messages) = run(&g, 1e-3, 3);
     assert!(statuses.iter().all(|&s| s == OK), "{statuses:?}");
     assert!(messages.is_empty(), "{messages:?}");
+}
+
+#[test]
+fn a_port_filter_too_wide_for_the_step_is_warned_about_and_one_set_for_it_is_not() {
+    let cutoff = protected_cutoff(1e-3);
+    for (ports, warned) in [(2000.0, true), (cutoff * 0.999, false)] {
+        let f = Fmu::new("ports_filter");
+        assert_eq!(f.setup(None, 0.0, None), OK);
+        assert_eq!(f.enter_init(), OK);
+        assert_eq!(f.set_real(vr("measurement.cutoff"), cutoff * 0.999), OK);
+        assert_eq!(f.set_real(vr("ports.cutoff"), ports), OK);
+        assert_eq!(f.exit_init(), OK, "{}", f.env.dump());
+        let (statuses, messages) = run(&f, 1e-3, 2);
+        if warned {
+            assert_eq!(statuses, [WARNING, OK], "{}", f.env.dump());
+            assert!(
+                messages[0].1.contains("ports.cutoff = 2000 Hz"),
+                "{messages:?}"
+            );
+        } else {
+            assert!(statuses.iter().all(|&s| s == OK), "{statuses:?}");
+            assert!(messages.is_empty(), "{messages:?}");
+        }
+    }
 }

@@ -261,3 +261,81 @@ fn a_fast_chain_on_a_smooth_model_stays_resolved() {
     let (_, y) = peak_near(&sun(&b), mesh, 40.0).unwrap();
     assert!((y / x - 1.0).abs() < 1e-3, "{y} against {x}");
 }
+
+/// The ports' filter (`ports.cutoff`) takes the port outputs alone: the
+/// strongest mesh harmonic of each (3 f_m for the sun's speed, the three
+/// planets' sum) is attenuated as the Butterworth magnitude in closed form
+/// says at it, while a vibration output stays the point value; and
+/// `measurement.cutoff` alone leaves the ports as they are.
+#[test]
+fn the_ports_filter_takes_the_port_outputs_alone() {
+    let cutoff = 800.0;
+    let raw = Params {
+        measurement_cutoff: 0.0,
+        ..Params::default()
+    };
+    let run = RunSpec {
+        settle: 0.03,
+        duration: 0.06,
+        sample_rate: 50_000.0,
+        final_speed: raw.operating_input_speed,
+    };
+    let ports = Params {
+        ports_cutoff: cutoff,
+        ..raw.clone()
+    };
+    let vibration = Params {
+        measurement_cutoff: cutoff,
+        ..raw.clone()
+    };
+    let [raw_rec, ports_rec, vibration_rec] =
+        [&raw, &ports, &vibration].map(|p| record(p, &run).unwrap());
+    let rate = run.sample_rate;
+    let mesh = mesh_frequency(&raw);
+    // The spectrum about the mean (a speed's mean would leak over the lines).
+    let about_mean = |rec: &Recording, name: &str| {
+        let x = rec.series(name).unwrap();
+        let mean = x.iter().sum::<f64>() / x.len() as f64;
+        let about: Vec<f64> = x.iter().map(|v| v - mean).collect();
+        amplitude_spectrum(&about, rate, Window::Hann).unwrap()
+    };
+    for name in ["input_speed", "output_torque"] {
+        let before = about_mean(&raw_rec, name);
+        let (f, a_raw) = (1..=8)
+            .filter_map(|n| peak_near(&before, n as f64 * mesh, 20.0))
+            .fold((0.0, 0.0), |m, x| if x.1 > m.1 { x } else { m });
+        let (_, a_ports) = peak_near(&about_mean(&ports_rec, name), f, 20.0).unwrap();
+        let (_, a_vibration) = peak_near(&about_mean(&vibration_rec, name), f, 20.0).unwrap();
+        let (gain, _) = butterworth(cutoff, f);
+        println!(
+            "{name} at {f:.1} Hz: through the ports filter {:.4} of the point value (|H| = {gain:.4}), through the vibration filter {:.6}",
+            a_ports / a_raw,
+            a_vibration / a_raw
+        );
+        assert!(
+            (a_ports / a_raw / gain - 1.0).abs() < 0.03,
+            "{name}: {a_ports} / {a_raw} against |H| = {gain}"
+        );
+        assert!(
+            (a_vibration / a_raw - 1.0).abs() < 1e-9,
+            "{name}: {a_vibration} against {a_raw}"
+        );
+    }
+    // A vibration output differs from the point value by the integration's
+    // error alone with the ports filtered, and by its filtering with the
+    // vibration filtered.
+    let from_raw = |rec: &Recording| {
+        let (a, b) = (
+            raw_rec.series("sun.vy").unwrap(),
+            rec.series("sun.vy").unwrap(),
+        );
+        let norm = |x: &mut dyn Iterator<Item = f64>| x.map(|v| v * v).sum::<f64>().sqrt();
+        norm(&mut a.iter().zip(b).map(|(x, y)| x - y)) / norm(&mut a.iter().copied())
+    };
+    let (ports_change, vibration_change) = (from_raw(&ports_rec), from_raw(&vibration_rec));
+    println!("sun.vy off the point value: {ports_change:.2e} with the ports filtered, {vibration_change:.2e} with the vibration filtered");
+    assert!(
+        ports_change < 1e-2 && vibration_change > 0.1,
+        "{ports_change} {vibration_change}"
+    );
+}

@@ -6,16 +6,21 @@
 //! mesh harmonics fall only as 1/n. Point samples fold all of it into the
 //! band. With `measurement.cutoff` set, every vibration output (the body
 //! motions, the mesh and support forces, the housing sensor: the outputs whose
-//! [`super::OutputSpec::measured`] is true) passes an analog Butterworth
+//! [`super::OutputSpec::is_measured`] is true) passes an analog Butterworth
 //! low-pass of order [`ORDER`] whose states are integrated with the equations
 //! of motion, so whatever the sampling reads is band-limited first. A body's
 //! velocities and accelerations are read from its displacements' filters as
 //! their first and second time derivatives ([`AntiAlias::output_derivative`]):
 //! the filter commutes with d/dt, so that is the filtered velocity and
-//! acceleration, and 41 filters serve 77 signals. The port
-//! quantities (torques and speeds), stiffnesses, contact states and ball
-//! counts are read as they are: a master couples through the ports, and a
-//! filter's delay there would enter its loop.
+//! acceleration, and 41 filters serve 77 signals. Stiffnesses, contact
+//! states and ball counts are read as they are. The port quantities (the
+//! shaft ends' torques and speeds) have a filter of their own with its own
+//! cut-off, `ports.cutoff`, off by default: a master couples through the
+//! ports, and a filter's delay enters its loop. Mechanically coupled at fine
+//! steps (a shaft against an inertia) the ports want point values; a
+//! controller closed over them at a long step wants them band-limited, or
+//! it feeds back the drivetrain's modes folded to near the step's Nyquist
+//! frequency (docs/fmu.md, "Coupling at long steps").
 
 use std::f64::consts::PI;
 
@@ -254,31 +259,49 @@ mod tests {
 /// outputs read as derivatives of a filtered one.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Chain {
-    filter: AntiAlias,
-    /// The filtered outputs' indices in the output table, and of each the
-    /// output that is its first derivative (which starts its filter moving).
-    signals: Vec<(usize, Option<usize>)>,
+    signals: Vec<Signal>,
     /// Outputs read as a derivative: (output, signal, order).
     derivatives: Vec<(usize, usize, usize)>,
     /// Where the filter states start in the integrator's state.
     offset: usize,
 }
 
+/// One filtered output.
+#[derive(Debug, Clone, PartialEq)]
+struct Signal {
+    /// Its index in the output table.
+    output: usize,
+    /// The output that is its first derivative (which starts its filter
+    /// moving), if there is one.
+    rate: Option<usize>,
+    filter: AntiAlias,
+}
+
 impl Chain {
-    /// The chain `p` asks for (none with `measurement.cutoff = 0`), its
-    /// states from `offset` on, for the outputs of `specs`.
+    /// The chain `p` asks for, its states from `offset` on, for the outputs
+    /// of `specs`: the vibration signals through `measurement.cutoff`'s
+    /// filter, the ports through `ports.cutoff`'s (a cut-off of 0: no filter;
+    /// none at all: no chain).
     pub(super) fn new(
         p: &crate::params::Params,
         specs: &[super::OutputSpec],
         offset: usize,
     ) -> Option<Chain> {
-        if p.measurement_cutoff <= 0.0 {
+        let filter_of = |measure: Measure| {
+            let cutoff = match measure {
+                Measure::Filtered => p.measurement_cutoff,
+                Measure::Port => p.ports_cutoff,
+                _ => 0.0,
+            };
+            (cutoff > 0.0).then(|| AntiAlias::butterworth(cutoff))
+        };
+        let filtered: Vec<(usize, AntiAlias)> = (0..specs.len())
+            .filter_map(|i| Some((i, filter_of(specs[i].measure)?)))
+            .collect();
+        if filtered.is_empty() {
             return None;
         }
-        let filtered: Vec<usize> = (0..specs.len())
-            .filter(|&i| specs[i].measure == Measure::Filtered)
-            .collect();
-        let signal = |base: usize| filtered.iter().position(|&j| j == base);
+        let signal = |base: usize| filtered.iter().position(|&(j, _)| j == base);
         let derivatives: Vec<(usize, usize, usize)> = (0..specs.len())
             .filter_map(|i| match specs[i].measure {
                 Measure::Derivative { base, order } => Some((i, signal(base)?, order)),
@@ -292,38 +315,46 @@ impl Chain {
                 .map(|&(i, _, _)| i)
         };
         Some(Chain {
-            filter: AntiAlias::butterworth(p.measurement_cutoff),
             signals: filtered
                 .iter()
                 .enumerate()
-                .map(|(k, &i)| (i, rate(k)))
+                .map(|(k, &(output, filter))| Signal {
+                    output,
+                    rate: rate(k),
+                    filter,
+                })
                 .collect(),
             derivatives,
             offset,
         })
     }
 
-    /// The longest step that integrates the filters stably \[s\]: 1/ω_c,
-    /// well inside the explicit Runge–Kutta stages' stability region for
-    /// every pole of the filter (it ends near h ω_c = 3); the error control
-    /// of the filter states sees to their accuracy.
+    /// The longest step that integrates the filters stably \[s\]: 1/ω_c of
+    /// the highest cut-off, well inside the explicit Runge–Kutta stages'
+    /// stability region for every pole of the filter (it ends near
+    /// h ω_c = 3); the error control of the filter states sees to their
+    /// accuracy.
     pub(super) fn max_step(&self) -> f64 {
-        1.0 / (2.0 * PI * self.filter.cutoff_hz())
+        let top = self
+            .signals
+            .iter()
+            .fold(0.0, |m: f64, s| m.max(s.filter.cutoff_hz()));
+        1.0 / (2.0 * PI * top)
     }
 
     /// Absolute tolerances of the filter states: per section, its output on
     /// the scale `scale(unit)` of its signal's unit and its rate on that
-    /// times ω_c (the scale of the band's content).
+    /// times its ω_c (the scale of the band's content).
     pub(super) fn tolerances(
         &self,
         specs: &[super::OutputSpec],
         scale: impl Fn(&str) -> f64,
     ) -> Vec<f64> {
-        let omega = 2.0 * PI * self.filter.cutoff_hz();
         self.signals
             .iter()
-            .flat_map(|&(i, _)| {
-                let s = scale(specs[i].unit);
+            .flat_map(|signal| {
+                let s = scale(specs[signal.output].unit);
+                let omega = 2.0 * PI * signal.filter.cutoff_hz();
                 (0..SECTIONS).flat_map(move |_| [s, s * omega])
             })
             .collect()
@@ -342,29 +373,33 @@ impl Chain {
     /// The filter states' derivatives in `dy` for the raw `outputs` at the
     /// state `y`.
     pub(super) fn derivative(&self, outputs: &[f64], y: &[f64], dy: &mut [f64]) {
-        for (k, &(i, _)) in self.signals.iter().enumerate() {
+        for (k, signal) in self.signals.iter().enumerate() {
             let span = self.span(k);
-            self.filter
-                .derivative(outputs[i], &y[span.clone()], &mut dy[span]);
+            signal
+                .filter
+                .derivative(outputs[signal.output], &y[span.clone()], &mut dy[span]);
         }
     }
 
     /// The measured outputs read through their filters (states in `y`).
     pub(super) fn read(&self, y: &[f64], outputs: &mut [f64]) {
-        for (k, &(i, _)) in self.signals.iter().enumerate() {
-            outputs[i] = AntiAlias::output(&y[self.span(k)]);
+        for (k, signal) in self.signals.iter().enumerate() {
+            outputs[signal.output] = AntiAlias::output(&y[self.span(k)]);
         }
         for &(i, k, order) in &self.derivatives {
-            outputs[i] = self.filter.output_derivative(&y[self.span(k)], order);
+            let filter = &self.signals[k].filter;
+            outputs[i] = filter.output_derivative(&y[self.span(k)], order);
         }
     }
 
     /// Every filter in the steady state of its output's value and rate in
     /// `outputs` (a signal without a rate output: at rest at its value).
     pub(super) fn start(&self, outputs: &[f64], y: &mut [f64]) {
-        for (k, &(i, rate)) in self.signals.iter().enumerate() {
-            let rate = rate.map_or(0.0, |r| outputs[r]);
-            self.filter.steady(outputs[i], rate, &mut y[self.span(k)]);
+        for (k, signal) in self.signals.iter().enumerate() {
+            let rate = signal.rate.map_or(0.0, |r| outputs[r]);
+            signal
+                .filter
+                .steady(outputs[signal.output], rate, &mut y[self.span(k)]);
         }
     }
 }

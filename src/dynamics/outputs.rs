@@ -30,16 +30,19 @@ impl OutputSpec {
     /// A vibration signal: read through the measurement chain when it is
     /// on, as a sensor and its DAQ would read it.
     pub fn is_measured(&self) -> bool {
-        self.measure != Measure::Direct
+        matches!(self.measure, Measure::Filtered | Measure::Derivative { .. })
     }
 }
 
 /// How the measurement chain reads an output.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Measure {
-    /// As it is: a count, a stiffness, a contact state or a port quantity
-    /// (a filter's delay there would enter a master's loop).
+    /// As it is: a count, a stiffness, a contact state, an energy book.
     Direct,
+    /// A port quantity (a shaft end's torque or speed): through the ports'
+    /// own filter when `ports.cutoff` is set, as it is otherwise (a
+    /// filter's delay there enters a master's loop).
+    Port,
     /// Through its own anti-alias filter.
     Filtered,
     /// The `order`-th time derivative (1 or 2) of the filtered output at
@@ -59,7 +62,17 @@ fn measured(name: String, unit: &'static str, description: String) -> OutputSpec
     }
 }
 
-/// An output read as it is: a state, a count, a stiffness or a port quantity.
+/// A shaft end's torque or speed.
+fn port(name: &str, unit: &'static str, description: &str) -> OutputSpec {
+    OutputSpec {
+        name: name.into(),
+        unit,
+        description: description.into(),
+        measure: Measure::Port,
+    }
+}
+
+/// An output read as it is: a state, a count, a stiffness or a book.
 fn spec(name: String, unit: &'static str, description: String) -> OutputSpec {
     OutputSpec {
         name,
@@ -221,26 +234,22 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
     ));
     // The shaft ends (the ports): power in = input_torque × input_speed,
     // power out = output_torque × output_speed.
-    out.push(spec(
-        "input_torque".into(),
+    out.push(port(
+        "input_torque",
         "N.m",
-        "torque the input shaft delivers into the gearbox (on the sun)".into(),
+        "torque the input shaft delivers into the gearbox (on the sun)",
     ));
-    out.push(spec(
-        "input_speed".into(),
+    out.push(port(
+        "input_speed",
         "rad/s",
-        "sun (input shaft) speed, with its torsional vibration".into(),
+        "sun (input shaft) speed, with its torsional vibration",
     ));
-    out.push(spec(
-        "output_torque".into(),
+    out.push(port(
+        "output_torque",
         "N.m",
-        "torque the carrier delivers to the load: its planets' bearings' torque on its pins less its own nominal inertia torque (speed prescribed), the output shaft's torque (speed ports)".into(),
+        "torque the carrier delivers to the load: its planets' bearings' torque on its pins less its own nominal inertia torque (speed prescribed), the output shaft's torque (speed ports)",
     ));
-    out.push(spec(
-        "output_speed".into(),
-        "rad/s",
-        "carrier (output) speed".into(),
-    ));
+    out.push(port("output_speed", "rad/s", "carrier (output) speed"));
     out.extend(energy_specs());
     out
 }

@@ -125,12 +125,13 @@ impl Run {
         &self.derived
     }
 
-    /// The longest communication step whose sampling the measurement chain
-    /// protects \[s\] ([`AntiAlias::lowest_sample_rate_hz`]); `None` without
-    /// a chain (point samples).
+    /// The longest communication step whose sampling the anti-alias
+    /// filters protect \[s\] ([`AntiAlias::lowest_sample_rate_hz`] of the
+    /// higher of `measurement.cutoff` and `ports.cutoff`); `None` without
+    /// a filter (point samples).
     pub fn longest_protected_step(&self) -> Option<f64> {
-        let cutoff = self.params.measurement_cutoff;
-        (cutoff > 0.0).then(|| 1.0 / AntiAlias::butterworth(cutoff).lowest_sample_rate_hz())
+        let top = self.params.measurement_cutoff.max(self.params.ports_cutoff);
+        (top > 0.0).then(|| 1.0 / AntiAlias::butterworth(top).lowest_sample_rate_hz())
     }
 
     /// The outputs at the time reached, in the order of [`output_specs`],

@@ -609,15 +609,21 @@ impl Instance {
             return Status::Ok;
         };
         self.warned_long_step = true;
-        let cutoff = self.s.params.measurement_cutoff;
+        let p = &self.s.params;
+        let (vibration, ports) = (p.measurement_cutoff, p.ports_cutoff);
         self.log(
             Status::Warning,
             &format!(
                 "fmi2DoStep: communicationStepSize = {h} s is longer than the {longest:.4e} s \
-                 the measurement chain protects (measurement.cutoff = {cutoff} Hz): samples this \
-                 far apart fold content from above the band into it attenuated less than a \
-                 hundredfold; for this step set measurement.cutoff to at most {:.1} Hz",
-                cutoff * longest / h
+                 the anti-alias filters protect (measurement.cutoff = {vibration} Hz, \
+                 ports.cutoff = {ports} Hz): samples this far apart fold content from above \
+                 the band into it attenuated less than a hundredfold; for this step set each \
+                 cut-off that is not 0 to at most {:.1} Hz; a loop closed over the ports \
+                 wants ports.cutoff = {:.1} Hz with torque ports, {:.1} Hz with speed ports \
+                 (docs/fmu.md, Coupling at long steps)",
+                vibration.max(ports) * longest / h,
+                0.15 / h,
+                0.25 / h
             ),
         );
         Status::Warning
