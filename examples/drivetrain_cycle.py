@@ -16,7 +16,11 @@ still drives the set), hold.
 
 Masters: ``jacobi`` (every model reads the others' outputs of the last communication
 point) and ``gauss-seidel`` (the gearbox steps first; controller, rotor and fan then
-read its new outputs).
+read its new outputs), both in fmpy; and ``libcosim``: the torque ports as the SSP
+system examples/drivetrain_system/DriveCycle.ssd with the motor and the fan as
+pythonfmu FMUs (cycle_motor.py, cycle_fan.py), in libcosim's own fixed-step coupling,
+where the controller's torque reaches the gearbox one step later than in the fmpy
+master (an FMU's outputs are exchanged at the end of its step).
 
 The recipe for long steps (docs/fmu.md, "Coupling at long steps"): at a step h set
 `measurement.cutoff` to at most 0.39/h (390 Hz at 1e-3 s) and `ports.cutoff` to 0.15/h
@@ -26,20 +30,26 @@ inertias it integrates: an elastic coupling whose mode with the inertia it drive
 sqrt(k/J)/2pi, lies below 0.05/h (k <= J (0.3/h)^2).
 `RECIPES` holds these settings; `run` takes any others.
 
-Usage: python examples/drivetrain_cycle.py [--out DIR] (writes drivetrain_cycle.png
-and prints each case's figures).
+Usage: python examples/drivetrain_cycle.py [--out DIR] (writes drivetrain_cycle.png into
+DIR, default out/, and prints each case's figures; the SSP system is put together in a
+temporary folder).
 """
 import argparse
+import json
 import math
+import os
 import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
 import time
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2True
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
+SYSTEM = ROOT / "examples" / "drivetrain_system"
 RPM = 2.0 * math.pi / 60.0
 J_MOTOR, J_FAN = 0.006, 0.5  # kg.m2
 # The fan's coefficient: the default set's steady load, 106.07 N.m at 29.62 rad/s.
@@ -111,6 +121,9 @@ class Gearbox:
     """One instance of a ports FMU stepped through fmpy, every call's status kept."""
 
     def __init__(self, path, parameters):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+
         md = read_model_description(path)
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
@@ -127,7 +140,7 @@ class Gearbox:
         return self.slave.getReal([self.vr[n] for n in names])
 
     def step(self, t, h):
-        status = self.slave.fmi2DoStep(self.slave.component, t, h, fmi2True)
+        status = self.slave.fmi2DoStep(self.slave.component, t, h, 1)  # noSetFMUStatePriorToCurrentPoint
         self.statuses.append(status)
         return status
 
@@ -179,13 +192,71 @@ def run(ports, step, master="jacobi", parameters=None, fmu_dir=FMU_DIR, stop=1.0
     return {"ports": ports, "step": step, "master": master, "ratio": ratio, "rows": rows, "statuses": g.statuses}
 
 
+LIBCOSIM_RUN = """
+import json, sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
+log_output_level(CosimLogLevel.ERROR)
+folder, stop, step, parameters = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), json.loads(sys.argv[4])
+ex = CosimExecution.from_ssp_file(folder, step_size=int(round(step * 1e9)))
+observer = CosimObserver.create_last_value()
+ex.add_observer(observer)
+index = {s.name.decode(): s.index for s in ex.slave_infos()}
+refs = {(c, v.name.decode()): v.reference for c in index for v in ex.slave_variables(index[c])}
+for name, value in parameters.items():
+    ex.real_initial_value(index["gearbox"], refs[("gearbox", name)], value)
+recorded = [("gearbox", "input_speed"), ("gearbox", "output_speed"), ("motor", "torque"), ("fan", "torque"),
+            ("gearbox", "ratio")]
+rows = []
+for k in range(int(round(stop / step)) + 1):
+    if k:
+        assert ex.step(), f"libcosim step {k} failed"
+    rows.append([k * step] + [observer.last_real_values(index[c], [refs[(c, n)]])[0] for c, n in recorded])
+print(json.dumps(rows))
+"""
+
+
+def prepare_system(out, fmu_dir=FMU_DIR):
+    """The drive cycle's SSD (examples/drivetrain_system/DriveCycle.ssd) with its three
+    FMUs in `out`: the motor and the fan built with pythonfmu from
+    examples/drivetrain_system/cycle_motor.py and cycle_fan.py (this file packed with
+    them), the torque-ports gearbox from `fmu_dir`."""
+    out.mkdir(parents=True, exist_ok=True)
+    for source, name in (("cycle_motor.py", "CycleMotor.fmu"), ("cycle_fan.py", "CycleFan.fmu")):
+        fmu = out / name
+        sources = (SYSTEM / source, pathlib.Path(__file__))
+        if not fmu.exists() or max(f.stat().st_mtime for f in sources) > fmu.stat().st_mtime:
+            # pythonfmu imports the model to build it: this file must be importable.
+            env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(sources[1].parent), os.environ.get("PYTHONPATH", "")])}
+            subprocess.run([str(pathlib.Path(sys.executable).parent / "pythonfmu"), "build", "-f", str(sources[0]),
+                            str(sources[1]), "-d", str(out)], check=True, stdout=subprocess.DEVNULL, env=env)
+    shutil.copy(fmu_dir / "PlanetaryGearbox_TorquePorts.fmu", out / "PlanetaryGearbox_TorquePorts.fmu")
+    shutil.copy(SYSTEM / "DriveCycle.ssd", out / "SystemStructure.ssd")
+
+
+def run_libcosim(out, step, parameters=None, stop=1.0):
+    """The cycle through the torque ports as the SSP system prepared in `out`, in libcosim
+    with its own fixed-step coupling (in a child process: pythonfmu's FMUs abort at the
+    exit of a process that loaded them twice), the gearbox's `parameters` set as initial
+    values: the rows of `run` (no wall times)."""
+    proc = subprocess.run([sys.executable, "-c", LIBCOSIM_RUN, str(out), str(stop), str(step),
+                           json.dumps(parameters or {})], capture_output=True, text=True, check=True)
+    rows = np.array(json.loads(proc.stdout.strip().splitlines()[-1]))
+    ratio = rows[-1, 5]
+    rows[:, 5] = np.nan
+    # libcosim does not pass the FMU's statuses on: every step it took succeeded.
+    return {"ports": "torque", "step": step, "master": "libcosim", "ratio": ratio, "rows": rows, "statuses": None}
+
+
 def figures(result):
     """What the cycle shows: per hold the speed ratio's error and the oscillation of
     input against ratio times output speed (half its peak-to-peak, of the mean input
     speed), the speed reached after the braking, the cost of stepping."""
     r, i = result["rows"], result["ratio"]
     t = r[:, 0]
-    out = {"statuses": sorted(set(result["statuses"])), "reached": t[-1]}
+    statuses = result["statuses"]
+    out = {"statuses": None if statuses is None else sorted(set(statuses)), "reached": t[-1]}
     for lo, hi in HOLDS:
         m = (t > lo) & (t <= hi)
         w_in, w_out = r[m, 1], r[m, 2]
@@ -201,12 +272,13 @@ def figures(result):
 
 
 CASES = [("torque", 1e-3, "jacobi", RECIPES["torque"]), ("torque", 1e-3, "gauss-seidel", RECIPES["torque"]),
-         ("torque", 1e-4, "jacobi", {}), ("speed", 1e-4, "jacobi", {}), ("speed", 1e-3, "jacobi", RECIPES["speed"])]
+         ("torque", 1e-4, "jacobi", {}), ("speed", 1e-4, "jacobi", {}), ("speed", 1e-3, "jacobi", RECIPES["speed"]),
+         ("torque", 1e-3, "libcosim", RECIPES["torque"])]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out", type=pathlib.Path, default=ROOT / "docs" / "img")
+    ap.add_argument("--out", type=pathlib.Path, default=ROOT / "out")
     ap.add_argument("--fmu-dir", type=pathlib.Path, default=FMU_DIR)
     args = ap.parse_args()
     import matplotlib
@@ -216,11 +288,17 @@ def main():
     import figure_layout
 
     fig, axes = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
+    system = pathlib.Path(tempfile.mkdtemp(prefix="drive_cycle_"))
+    prepare_system(system, args.fmu_dir)
     for ports, step, master, parameters in CASES:
-        result = run(ports, step, master, parameters, fmu_dir=args.fmu_dir)
+        if master == "libcosim":
+            result = run_libcosim(system, step, parameters)
+        else:
+            result = run(ports, step, master, parameters, fmu_dir=args.fmu_dir)
         f = figures(result)
         label = f"{ports} ports, {step:g} s, {master}" + (", recipe" if parameters else "")
-        print(label + ": " + ", ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}" for k, v in f.items()))
+        print(label + ": " + ", ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}" for k, v in f.items()),
+              flush=True)
         r = result["rows"]
         axes[0].plot(r[:, 0], r[:, 1] / RPM, label=label, lw=1)
         axes[1].plot(r[:, 0], (r[:, 1] - result["ratio"] * r[:, 2]) / np.maximum(np.abs(r[:, 1]), 1.0) * 100, lw=0.8)
@@ -235,6 +313,7 @@ def main():
                       fontsize=9)
     args.out.mkdir(parents=True, exist_ok=True)
     figure_layout.save(fig, args.out / "drivetrain_cycle.png", 110)
+    shutil.rmtree(system, ignore_errors=True)
 
 
 if __name__ == "__main__":

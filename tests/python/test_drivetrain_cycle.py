@@ -4,7 +4,9 @@ to 1500 rpm, hold, braking to 500 rpm through zero mesh load, at the communicati
 steps system tools use: the torque ports at 1e-3 s (the long-step recipe, Jacobi and
 Gauss-Seidel) and at 1e-4 s (defaults), the speed ports at 1e-4 s (defaults, both
 masters) and at 1e-3 s (the recipe: anti-alias cut-offs for the step and elastic
-couplings). Every call returns fmi2OK; in the holds the speed ratio is the tooth ratio
+couplings); and the torque ports as the SSP system examples/drivetrain_system/DriveCycle.ssd
+in libcosim with its own fixed-step coupling, at 1e-3 s (recipe) and 1e-4 s. Every
+fmpy call returns fmi2OK (libcosim: every step succeeds); in the holds the speed ratio is the tooth ratio
 within 0.2 % and input against ratio times output speed swings by at most 0.5 % of the
 speed; 500 rpm is reached after the braking (within 0.5 %, the controller's own
 settling).
@@ -12,6 +14,7 @@ settling).
 Run: ``.venv/bin/python -m pytest -q tests/python/test_drivetrain_cycle.py``
 """
 import concurrent.futures
+import functools
 import pathlib
 import sys
 
@@ -32,22 +35,30 @@ CASES = [
     ("speed", 1e-4, "jacobi", "defaults"),
     ("speed", 1e-4, "gauss-seidel", "defaults"),
     ("speed", 1e-3, "jacobi", "recipe"),
+    ("torque", 1e-3, "libcosim", "recipe"),
+    ("torque", 1e-4, "libcosim", "defaults"),
 ]
 
 
-def figures_of(case):
+def figures_of(system, case):
     ports, step, master, settings = case
     parameters = cycle.RECIPES[ports] if settings == "recipe" else {}
+    if master == "libcosim":
+        return cycle.figures(cycle.run_libcosim(system, step, parameters))
     return cycle.figures(cycle.run(ports, step, master, parameters))
 
 
 @pytest.fixture(scope="module")
-def cycles():
+def cycles(tmp_path_factory):
     """Every case's figures, two at a time in their own processes."""
+    pytest.importorskip("pythonfmu")
+    pytest.importorskip("libcosimpy")
     for ports in ("torque", "speed"):
         assert build(ports).parent == cycle.FMU_DIR
+    system = tmp_path_factory.mktemp("drive_cycle")
+    cycle.prepare_system(system)
     with concurrent.futures.ProcessPoolExecutor(max_workers=2) as pool:
-        return dict(zip(CASES, pool.map(figures_of, CASES)))
+        return dict(zip(CASES, pool.map(functools.partial(figures_of, system), CASES)))
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: f"{c[0]}-{c[1]:g}-{c[2]}-{c[3]}")
@@ -55,7 +66,8 @@ def test_the_drive_cycle_couples_at_the_steps_system_tools_use(cycles, case):
     f = cycles[case]
     report("drive cycle " + " ".join(map(str, case)), **{k: f"{v:.3g}" if isinstance(v, float) else v
                                                          for k, v in f.items()})
-    assert f["statuses"] == [0], f"a call did not return fmi2OK: {f['statuses']}"
+    if case[2] != "libcosim":
+        assert f["statuses"] == [0], f"a call did not return fmi2OK: {f['statuses']}"
     assert f["reached"] == pytest.approx(1.0)
     for lo, hi in cycle.HOLDS:
         assert abs(f[f"ratio error {lo}-{hi} s"]) < 2e-3
