@@ -150,6 +150,13 @@ impl Run {
         self.sim.set_sensor(angle, window);
     }
 
+    /// Holds the inputs at `inputs` from now on: the next advance ramps from
+    /// them instead of from the last advance's end (a master's extrapolation
+    /// from the values it sets; [`Simulation::hold_inputs_at`]).
+    pub fn hold_inputs_at(&mut self, inputs: [f64; 2]) {
+        self.sim.hold_inputs_at(inputs);
+    }
+
     /// Advances to `t_end` \[s since the start\] with the drive's inputs
     /// ramping to `inputs`, the indicators sampling the sensor at the
     /// resolving rate on the way, within a `budget` of evaluations of the

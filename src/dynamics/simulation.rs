@@ -429,6 +429,28 @@ impl Simulation {
             .0
     }
 
+    /// Holds the drive's inputs at `inputs` from now on, so that the next
+    /// [`Simulation::advance_inputs`] ramps from them rather than from where
+    /// the last advance ended: a jump of the inputs at this instant, as a
+    /// master that extrapolates them with their derivatives asks. With the
+    /// speed prescribed the angle stays continuous and its rate jumps.
+    pub fn hold_inputs_at(&mut self, inputs: [f64; 2]) {
+        let t = self.solver.t;
+        if self.segment.inputs(t) == inputs && self.segment.t1 == t {
+            return;
+        }
+        let angle0 = self.path(t).at(t).angle;
+        self.segment = Segment {
+            t0: t,
+            angle0,
+            start: inputs,
+            t1: t,
+            end: inputs,
+        };
+        // The last stage was evaluated with the inputs before the jump.
+        self.solver.invalidate();
+    }
+
     /// [`Simulation::advance_inputs`] with the speed prescribed: the speed
     /// ramps to `input_speed` \[rad/s\] and the torque to `input_torque` \[N·m\].
     pub fn advance(

@@ -981,22 +981,36 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     unsupported(comp, "fmi2GetDirectionalDerivative")
 }
 
-/// Not provided by this FMU: logs that and returns fmi2Error.
+/// The inputs' first time derivatives for the next fmi2DoStep, which then
+/// extrapolates the inputs linearly from the values set (`canInterpolateInputs`).
 ///
 /// # Safety
 /// `c` is NULL or a component returned by [`fmi2Instantiate`] and not yet
-/// freed, with no other call on it running (the arrays are not used).
+/// freed, with no other call on it running; if `n > 0`, `vr`, `order` and
+/// `v` are NULL or arrays of `n` value references, orders and reals.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     mut c: Fmi2Component,
-    _vr: *const c_uint,
-    _n: usize,
-    _order: *const c_int,
-    _v: *const f64,
+    vr: *const c_uint,
+    n: usize,
+    order: *const c_int,
+    v: *const f64,
 ) -> Fmi2Status {
+    const NAME: &str = "fmi2SetRealInputDerivatives";
     // SAFETY: NULL or a live component used by this call only (# Safety).
     let comp = unsafe { component(&mut c) };
-    unsupported(comp, "fmi2SetRealInputDerivatives")
+    guarded(comp, NAME, mask::INPUT_DERIVATIVES, |comp| {
+        // SAFETY: NULL or an array of `n` value references (# Safety).
+        let vrs = unsafe { slice(comp, NAME, &vr, n) };
+        // SAFETY: NULL or an array of `n` orders (# Safety).
+        let orders = unsafe { slice(comp, NAME, &order, n) };
+        // SAFETY: NULL or an array of `n` reals (# Safety).
+        let values = unsafe { slice(comp, NAME, &v, n) };
+        match (vrs, orders, values) {
+            (Ok(vr), Ok(o), Ok(x)) => comp.inst.set_real_input_derivatives(vr, o, x),
+            (Err(st), _, _) | (_, Err(st), _) | (_, _, Err(st)) => st,
+        }
+    })
 }
 
 /// Not provided by this FMU: logs that and returns fmi2Error.

@@ -57,6 +57,7 @@ pub mod mask {
     pub const SET_TUNABLE: u8 = m(&[Instantiated, Initialization, StepComplete]);
     pub const GET: u8 = m(&[Initialization, StepComplete, StepFailed, Terminated]);
     pub const DO_STEP: u8 = m(&[StepComplete]);
+    pub const INPUT_DERIVATIVES: u8 = m(&[Initialization, StepComplete]);
     pub const STATUS: u8 = m(&[StepComplete, StepFailed, Terminated]);
     pub const TERMINATE: u8 = m(&[StepComplete, StepFailed, Error]);
     /// Everything but fmi2Fatal (after which only fmi2FreeInstance remains).
@@ -114,6 +115,11 @@ pub struct Instance {
     /// Whether a communication step too long for the measurement chain has
     /// been reported (once per instance, and again after fmi2Reset).
     warned_long_step: bool,
+    /// First time derivatives of the inputs for the next communication step
+    /// (fmi2SetRealInputDerivatives), if the master gave any: that step then
+    /// extrapolates u + u' (t - t_k) instead of ramping from the previous
+    /// value. Not part of the FMU state: a master gives them before each step.
+    input_rates: Option<[f64; 2]>,
     s: Snapshot,
 }
 
@@ -162,6 +168,7 @@ impl Instance {
             categories: [true, true, true, true, false],
             debug_logging: false,
             warned_long_step: false,
+            input_rates: None,
             s: Snapshot {
                 phase: Phase::Instantiated,
                 inputs,
@@ -330,6 +337,7 @@ impl Instance {
         .expect("a fresh instance of the same model");
         self.s = fresh.s;
         self.warned_long_step = false;
+        self.input_rates = None;
         Status::Ok
     }
 
@@ -451,6 +459,52 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi2SetRealInputDerivatives: the first derivatives of inputs, used by
+    /// the next fmi2DoStep; higher orders are not used (the extrapolation is
+    /// linear), which a fmi2Warning says.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Status {
+        const NAME: &str = "fmi2SetRealInputDerivatives";
+        let mut rates = self.input_rates.unwrap_or([0.0; 2]);
+        let mut status = Status::Ok;
+        for ((vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = match self.variable(NAME, *vr, VarType::Real) {
+                Ok(v) => v.clone(),
+                Err(st) => return st,
+            };
+            let Source::Input(k) = v.source else {
+                return self.error(format!("{NAME}: `{}` is not an input", v.name));
+            };
+            if order < 1 {
+                return self.error(format!(
+                    "{NAME}: order = {order} for `{}`: allowed 1 and above",
+                    v.name
+                ));
+            }
+            if !x.is_finite() {
+                return self.error(format!(
+                    "{NAME}: the derivative of `{}` = {x} is not finite",
+                    v.name
+                ));
+            }
+            if order == 1 {
+                rates[k] = x;
+            } else {
+                self.log(
+                    Status::Warning,
+                    &format!("{NAME}: the order-{order} derivative of `{}` is not used: the inputs are extrapolated linearly", v.name),
+                );
+                status = Status::Warning;
+            }
+        }
+        self.input_rates = Some(rates);
+        status
+    }
+
     /// A parameter changed: rebuild what depends on it.
     fn after_parameter_change(&mut self, v: &Variable) {
         match (v.role, self.s.phase) {
@@ -564,13 +618,30 @@ impl Instance {
             }
         }
         let start = self.s.start_time;
-        let Some(run) = self.s.run.as_mut() else {
+        if self.s.run.is_none() {
             return self.error(
                 "fmi2DoStep: no simulation has been built (the FMU left initialisation without one)"
                     .into(),
             );
+        }
+        // With input derivatives given: from the inputs set now, extrapolated
+        // with them; else ramping from the last step's inputs to them.
+        let rates = self.input_rates.take();
+        let end = match rates {
+            Some(rates) => [0, 1].map(|k| self.s.inputs[k] + rates[k] * h),
+            None => self.s.inputs,
         };
-        match run.advance(now + h - start, self.s.inputs, Some(STEP_BUDGET)) {
+        if let Some(msg) = self.outside_input_ranges(end, h) {
+            return self.error(msg);
+        }
+        let inputs = self.s.inputs;
+        let Some(run) = self.s.run.as_mut() else {
+            return Status::Error;
+        };
+        if rates.is_some() {
+            run.hold_inputs_at(inputs);
+        }
+        match run.advance(now + h - start, end, Some(STEP_BUDGET)) {
             Ok(()) => {
                 self.s.last_successful_time = now + h;
                 self.check_protected_step(h)
@@ -596,6 +667,25 @@ impl Instance {
                 Status::Discard
             }
         }
+    }
+
+    /// The message for inputs extrapolated over a step of `h` to `end` beyond
+    /// their ranges, if they are.
+    fn outside_input_ranges(&self, end: [f64; 2], h: f64) -> Option<String> {
+        self.vars.iter().find_map(|v| match v.source {
+            Source::Input(k) => {
+                let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+                (!(lo..=hi).contains(&end[k])).then(|| {
+                    format!(
+                        "fmi2DoStep: `{}` = {} extrapolated with its derivative over the {h} s step: {}",
+                        v.name,
+                        self.s.inputs[k],
+                        crate::params::out_of_range(&v.name, end[k], v.unit, lo, hi)
+                    )
+                })
+            }
+            _ => None,
+        })
     }
 
     /// fmi2Warning, once, for a communication step longer than the

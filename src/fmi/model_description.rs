@@ -139,7 +139,7 @@ pub fn model_description_xml(variant: impl Into<Variant>) -> String {
             .with_attributes([
                 ("modelIdentifier", MODEL_IDENTIFIER),
                 ("canHandleVariableCommunicationStepSize", "true"),
-                ("canInterpolateInputs", "false"),
+                ("canInterpolateInputs", "true"),
                 ("maxOutputDerivativeOrder", "0"),
                 ("canRunAsynchronuously", "false"),
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),

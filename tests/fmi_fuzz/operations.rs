@@ -207,6 +207,9 @@ pub enum StatusFn {
     String,
 }
 
+/// Calls that must return fmi2Error: the functions this FMU does not offer,
+/// and input derivatives given for value reference 0 (`sun.teeth`, an
+/// Integer parameter, not a Real input).
 #[derive(Debug, Clone, Copy)]
 pub enum Unsupported {
     CancelStep,
