@@ -16,11 +16,13 @@ still drives the set), hold.
 
 Masters: ``jacobi`` (every model reads the others' outputs of the last communication
 point) and ``gauss-seidel`` (the gearbox steps first; controller, rotor and fan then
-read its new outputs), both in fmpy; and ``libcosim``: the torque ports as the SSP
-system examples/drivetrain_system/DriveCycle.ssd with the motor and the fan as
-pythonfmu FMUs (cycle_motor.py, cycle_fan.py), in libcosim's own fixed-step coupling,
-where the controller's torque reaches the gearbox one step later than in the fmpy
-master (an FMU's outputs are exchanged at the end of its step).
+read its new outputs), both in fmpy; and ``libcosim``: the SSP systems
+examples/drivetrain_system/DriveCycle.ssd (torque ports; the motor and the fan as
+pythonfmu FMUs cycle_motor.py, cycle_fan.py) and DriveCycleSpeedPorts.ssd (speed ports;
+the motor with its rotor and the fan with its inertia, cycle_motor_rotor.py,
+cycle_fan_rotor.py), in libcosim's own fixed-step coupling, where the torque ports'
+controller reaches the gearbox one step later than in the fmpy master (an FMU's outputs
+are exchanged at the end of its step).
 
 The recipe for long steps (docs/fmu.md, "Coupling at long steps"): at a step h set
 `measurement.cutoff` to at most 0.39/h (390 Hz at 1e-3 s) and `ports.cutoff` to 0.15/h
@@ -198,7 +200,8 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 log_output_level(CosimLogLevel.ERROR)
-folder, stop, step, parameters = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), json.loads(sys.argv[4])
+folder, stop, step = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+parameters, recorded = json.loads(sys.argv[4]), json.loads(sys.argv[5])
 ex = CosimExecution.from_ssp_file(folder, step_size=int(round(step * 1e9)))
 observer = CosimObserver.create_last_value()
 ex.add_observer(observer)
@@ -206,8 +209,6 @@ index = {s.name.decode(): s.index for s in ex.slave_infos()}
 refs = {(c, v.name.decode()): v.reference for c in index for v in ex.slave_variables(index[c])}
 for name, value in parameters.items():
     ex.real_initial_value(index["gearbox"], refs[("gearbox", name)], value)
-recorded = [("gearbox", "input_speed"), ("gearbox", "output_speed"), ("motor", "torque"), ("fan", "torque"),
-            ("gearbox", "ratio")]
 rows = []
 for k in range(int(round(stop / step)) + 1):
     if k:
@@ -217,36 +218,55 @@ print(json.dumps(rows))
 """
 
 
-def prepare_system(out, fmu_dir=FMU_DIR):
-    """The drive cycle's SSD (examples/drivetrain_system/DriveCycle.ssd) with its three
-    FMUs in `out`: the motor and the fan built with pythonfmu from
-    examples/drivetrain_system/cycle_motor.py and cycle_fan.py (this file packed with
-    them), the torque-ports gearbox from `fmu_dir`."""
+# Per ports variant: the SSD, the motor's and the fan's pythonfmu sources, and what
+# libcosim records (the input-side and output-side speeds, the motor-side and fan-side
+# torques, the gearbox's ratio).
+SYSTEMS = {
+    "torque": ("DriveCycle.ssd", "cycle_motor.py", "cycle_fan.py",
+               [("gearbox", "input_speed"), ("gearbox", "output_speed"), ("motor", "torque"), ("fan", "torque"),
+                ("gearbox", "ratio")]),
+    "speed": ("DriveCycleSpeedPorts.ssd", "cycle_motor_rotor.py", "cycle_fan_rotor.py",
+              [("motor", "speed"), ("fan", "speed"), ("gearbox", "input_torque"), ("gearbox", "output_torque"),
+               ("gearbox", "ratio")]),
+}
+
+
+def prepare_system(out, ports, fmu_dir=FMU_DIR):
+    """The drive cycle's SSD for `ports` (examples/drivetrain_system/DriveCycle.ssd or
+    DriveCycleSpeedPorts.ssd) with its three FMUs in `out`: the motor and the fan built
+    with pythonfmu from their sources there (this file packed with them), the gearbox
+    from `fmu_dir`."""
     out.mkdir(parents=True, exist_ok=True)
-    for source, name in (("cycle_motor.py", "CycleMotor.fmu"), ("cycle_fan.py", "CycleFan.fmu")):
-        fmu = out / name
-        sources = (SYSTEM / source, pathlib.Path(__file__))
-        if not fmu.exists() or max(f.stat().st_mtime for f in sources) > fmu.stat().st_mtime:
+    ssd, *sources, _ = SYSTEMS[ports]
+    for source in sources:
+        model = SYSTEM / source
+        fmu = out / ("".join(w.capitalize() for w in model.stem.split("_")) + ".fmu")
+        if not fmu.exists() or max(model.stat().st_mtime, pathlib.Path(__file__).stat().st_mtime) > fmu.stat().st_mtime:
             # pythonfmu imports the model to build it: this file must be importable.
-            env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(sources[1].parent), os.environ.get("PYTHONPATH", "")])}
-            subprocess.run([str(pathlib.Path(sys.executable).parent / "pythonfmu"), "build", "-f", str(sources[0]),
-                            str(sources[1]), "-d", str(out)], check=True, stdout=subprocess.DEVNULL, env=env)
-    shutil.copy(fmu_dir / "PlanetaryGearbox_TorquePorts.fmu", out / "PlanetaryGearbox_TorquePorts.fmu")
-    shutil.copy(SYSTEM / "DriveCycle.ssd", out / "SystemStructure.ssd")
+            here = pathlib.Path(__file__).parent
+            env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(here), os.environ.get("PYTHONPATH", "")])}
+            subprocess.run([str(pathlib.Path(sys.executable).parent / "pythonfmu"), "build", "-f", str(model),
+                            str(pathlib.Path(__file__)), "-d", str(out)], check=True, stdout=subprocess.DEVNULL,
+                           env=env)
+    gearbox = {"torque": "PlanetaryGearbox_TorquePorts.fmu", "speed": "PlanetaryGearbox_SpeedPorts.fmu"}[ports]
+    shutil.copy(fmu_dir / gearbox, out / gearbox)
+    shutil.copy(SYSTEM / ssd, out / "SystemStructure.ssd")
 
 
-def run_libcosim(out, step, parameters=None, stop=1.0):
-    """The cycle through the torque ports as the SSP system prepared in `out`, in libcosim
-    with its own fixed-step coupling (in a child process: pythonfmu's FMUs abort at the
-    exit of a process that loaded them twice), the gearbox's `parameters` set as initial
-    values: the rows of `run` (no wall times)."""
+def run_libcosim(out, ports, step, parameters=None, stop=1.0):
+    """The cycle as the SSP system prepared in `out` for `ports`, in libcosim with its
+    own fixed-step coupling (in a child process: pythonfmu's FMUs abort at the exit of a
+    process that loaded them twice), the gearbox's `parameters` set as initial values:
+    the rows of `run` (no wall times)."""
+    recorded = SYSTEMS[ports][3]
     proc = subprocess.run([sys.executable, "-c", LIBCOSIM_RUN, str(out), str(stop), str(step),
-                           json.dumps(parameters or {})], capture_output=True, text=True, check=True)
+                           json.dumps(parameters or {}), json.dumps(recorded)],
+                          capture_output=True, text=True, check=True)
     rows = np.array(json.loads(proc.stdout.strip().splitlines()[-1]))
     ratio = rows[-1, 5]
     rows[:, 5] = np.nan
     # libcosim does not pass the FMU's statuses on: every step it took succeeded.
-    return {"ports": "torque", "step": step, "master": "libcosim", "ratio": ratio, "rows": rows, "statuses": None}
+    return {"ports": ports, "step": step, "master": "libcosim", "ratio": ratio, "rows": rows, "statuses": None}
 
 
 def figures(result):
@@ -273,7 +293,7 @@ def figures(result):
 
 CASES = [("torque", 1e-3, "jacobi", RECIPES["torque"]), ("torque", 1e-3, "gauss-seidel", RECIPES["torque"]),
          ("torque", 1e-4, "jacobi", {}), ("speed", 1e-4, "jacobi", {}), ("speed", 1e-3, "jacobi", RECIPES["speed"]),
-         ("torque", 1e-3, "libcosim", RECIPES["torque"])]
+         ("torque", 1e-3, "libcosim", RECIPES["torque"]), ("speed", 1e-3, "libcosim", RECIPES["speed"])]
 
 
 def main():
@@ -288,11 +308,11 @@ def main():
     import figure_layout
 
     fig, axes = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
-    system = pathlib.Path(tempfile.mkdtemp(prefix="drive_cycle_"))
-    prepare_system(system, args.fmu_dir)
+    systems = pathlib.Path(tempfile.mkdtemp(prefix="drive_cycle_"))
     for ports, step, master, parameters in CASES:
         if master == "libcosim":
-            result = run_libcosim(system, step, parameters)
+            prepare_system(systems / ports, ports, args.fmu_dir)
+            result = run_libcosim(systems / ports, ports, step, parameters)
         else:
             result = run(ports, step, master, parameters, fmu_dir=args.fmu_dir)
         f = figures(result)
@@ -313,7 +333,7 @@ def main():
                       fontsize=9)
     args.out.mkdir(parents=True, exist_ok=True)
     figure_layout.save(fig, args.out / "drivetrain_cycle.png", 110)
-    shutil.rmtree(system, ignore_errors=True)
+    shutil.rmtree(systems, ignore_errors=True)
 
 
 if __name__ == "__main__":

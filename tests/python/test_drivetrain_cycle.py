@@ -4,8 +4,9 @@ to 1500 rpm, hold, braking to 500 rpm through zero mesh load, at the communicati
 steps system tools use: the torque ports at 1e-3 s (the long-step recipe, Jacobi and
 Gauss-Seidel) and at 1e-4 s (defaults), the speed ports at 1e-4 s (defaults, both
 masters) and at 1e-3 s (the recipe: anti-alias cut-offs for the step and elastic
-couplings); and the torque ports as the SSP system examples/drivetrain_system/DriveCycle.ssd
-in libcosim with its own fixed-step coupling, at 1e-3 s (recipe) and 1e-4 s. Every
+couplings); and both as SSP systems (examples/drivetrain_system/DriveCycle.ssd,
+DriveCycleSpeedPorts.ssd) in libcosim with its own fixed-step coupling, at 1e-3 s (recipe)
+and 1e-4 s. Every
 fmpy call returns fmi2OK (libcosim: every step succeeds); in the holds the speed ratio is the tooth ratio
 within 0.2 % and input against ratio times output speed swings by at most 0.5 % of the
 speed; 500 rpm is reached after the braking (within 0.5 %, the controller's own
@@ -37,14 +38,16 @@ CASES = [
     ("speed", 1e-3, "jacobi", "recipe"),
     ("torque", 1e-3, "libcosim", "recipe"),
     ("torque", 1e-4, "libcosim", "defaults"),
+    ("speed", 1e-3, "libcosim", "recipe"),
+    ("speed", 1e-4, "libcosim", "defaults"),
 ]
 
 
-def figures_of(system, case):
+def figures_of(systems, case):
     ports, step, master, settings = case
     parameters = cycle.RECIPES[ports] if settings == "recipe" else {}
     if master == "libcosim":
-        return cycle.figures(cycle.run_libcosim(system, step, parameters))
+        return cycle.figures(cycle.run_libcosim(systems / ports, ports, step, parameters))
     return cycle.figures(cycle.run(ports, step, master, parameters))
 
 
@@ -55,10 +58,11 @@ def cycles(tmp_path_factory):
     pytest.importorskip("libcosimpy")
     for ports in ("torque", "speed"):
         assert build(ports).parent == cycle.FMU_DIR
-    system = tmp_path_factory.mktemp("drive_cycle")
-    cycle.prepare_system(system)
+    systems = tmp_path_factory.mktemp("drive_cycle")
+    for ports in ("torque", "speed"):
+        cycle.prepare_system(systems / ports, ports)
     with concurrent.futures.ProcessPoolExecutor(max_workers=2) as pool:
-        return dict(zip(CASES, pool.map(functools.partial(figures_of, system), CASES)))
+        return dict(zip(CASES, pool.map(functools.partial(figures_of, systems), CASES)))
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: f"{c[0]}-{c[1]:g}-{c[2]}-{c[3]}")
