@@ -23,4 +23,28 @@ cargo run --release -q -p fmu_build
 cargo run --release -q -p fmu_build -- --ports torque
 cargo run --release -q -p fmu_build -- --ports speed
 echo "== pytest"
-GEARBOX_BIN="$root/target/release/gearbox" "$python" -m pytest -q tests/python
+# Two pytest processes at once (the machines have two cores), each on its own
+# files and printing its report when it is done: the drive cycle, which runs its
+# cases two at a time, with the short files beside it; every other file (a new
+# one too) in the second, in name order.
+export GEARBOX_BIN="$root/target/release/gearbox"
+first=(test_docs test_drivetrain_cycle test_drivetrain_system test_energy test_envelope test_figures test_paper_cli)
+files_a=() files_b=()
+for f in tests/python/test_*.py; do
+  name="$(basename "$f" .py)"
+  if [[ " ${first[*]} " == *" $name "* ]]; then files_a+=("$f"); else files_b+=("$f"); fi
+done
+logs="$(mktemp -d)"
+"$python" -m pytest -q -p no:cacheprovider "${files_a[@]}" > "$logs/a" 2>&1 &
+pid_a=$!
+"$python" -m pytest -q -p no:cacheprovider "${files_b[@]}" > "$logs/b" 2>&1 &
+pid_b=$!
+rc=0
+wait "$pid_a" || rc=$?
+echo "-- pytest ${files_a[*]}"
+cat "$logs/a"
+wait "$pid_b" || rc=$?
+echo "-- pytest ${files_b[*]}"
+cat "$logs/b"
+rm -rf "$logs"
+exit "$rc"
