@@ -328,6 +328,10 @@ def main():
     axes[0].legend(fontsize=7, loc="upper right")
     axes[1].set_ylabel("input - i x output speed\n[% of the input speed]")
     axes[1].set_ylim(-2, 2)
+    for lo, hi in HOLDS:
+        axes[1].axvspan(lo, hi, color="0.9", zorder=0)
+    axes[1].set_title("the holds the test reads shaded; with the speed ports' elastic couplings, motor and fan "
+                      "differ by the couplings' twist rate while the torque changes", fontsize=8)
     axes[1].set_xlabel("time [s]")
     axes[0].set_title("Drive cycle through the ports FMUs: PI-controlled motor, fan with a +50 % step at 0.5 s",
                       fontsize=9)
