@@ -78,6 +78,22 @@ fn raw_and_measured(raw: &Params, cutoff: f64, run: &RunSpec) -> (Recording, Rec
     (record(raw, run).unwrap(), record(&measured, run).unwrap())
 }
 
+/// The default set without a chain, and 60 ms of its steady running after
+/// 30 ms of settling, sampled at `sample_rate` \[Hz\].
+fn steady_raw_run(sample_rate: f64) -> (Params, RunSpec) {
+    let raw = Params {
+        measurement_cutoff: 0.0,
+        ..Params::default()
+    };
+    let run = RunSpec {
+        settle: 0.03,
+        duration: 0.06,
+        sample_rate,
+        final_speed: raw.operating_input_speed,
+    };
+    (raw, run)
+}
+
 /// The amplitude spectrum of the output `name` of a recording at `rate`.
 fn spectrum(rec: &Recording, name: &str, rate: f64) -> Spectrum {
     amplitude_spectrum(rec.series(name).unwrap(), rate, Window::Hann).unwrap()
@@ -146,16 +162,7 @@ fn derivatives_read_from_the_filter_are_the_filtered_derivatives() {
 #[test]
 fn the_top_mode_is_attenuated_as_the_transfer_function_says() {
     let cutoff = 10_000.0;
-    let raw = Params {
-        measurement_cutoff: 0.0,
-        ..Params::default()
-    };
-    let run = RunSpec {
-        settle: 0.03,
-        duration: 0.06,
-        sample_rate: 200_000.0,
-        final_speed: raw.operating_input_speed,
-    };
+    let (raw, run) = steady_raw_run(200_000.0);
     let (raw_rec, measured_rec) = raw_and_measured(&raw, cutoff, &run);
     let rate = run.sample_rate;
     let (before, after) = (
@@ -270,16 +277,7 @@ fn a_fast_chain_on_a_smooth_model_stays_resolved() {
 #[test]
 fn the_ports_filter_takes_the_port_outputs_alone() {
     let cutoff = 800.0;
-    let raw = Params {
-        measurement_cutoff: 0.0,
-        ..Params::default()
-    };
-    let run = RunSpec {
-        settle: 0.03,
-        duration: 0.06,
-        sample_rate: 50_000.0,
-        final_speed: raw.operating_input_speed,
-    };
+    let (raw, run) = steady_raw_run(50_000.0);
     let ports = Params {
         ports_cutoff: cutoff,
         ..raw.clone()
