@@ -276,7 +276,7 @@ def figures(result):
     r, i = result["rows"], result["ratio"]
     t = r[:, 0]
     statuses = result["statuses"]
-    out = {"statuses": None if statuses is None else sorted(set(statuses)), "reached": t[-1]}
+    out = {"statuses": None if statuses is None else sorted(set(statuses)), "reached": t[-1], "ratio": i}
     for lo, hi in HOLDS:
         m = (t > lo) & (t <= hi)
         w_in, w_out = r[m, 1], r[m, 2]

@@ -451,10 +451,7 @@ impl Instance {
     }
 
     fn set_input(&mut self, k: usize, x: f64, v: &Variable) -> Result<(), String> {
-        let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
-        if !(lo..=hi).contains(&x) {
-            return Err(crate::params::out_of_range(&v.name, x, v.unit, lo, hi));
-        }
+        input_in_range(v, x)?;
         self.s.inputs[k] = x;
         Ok(())
     }
@@ -618,25 +615,19 @@ impl Instance {
             }
         }
         let start = self.s.start_time;
-        if self.s.run.is_none() {
+        // With input derivatives given: from the inputs set now, extrapolated
+        // with them; else ramping from the last step's inputs to them.
+        let rates = self.input_rates.take();
+        let inputs = self.s.inputs;
+        let end = rates.map_or(inputs, |r| [0, 1].map(|k| inputs[k] + r[k] * h));
+        if let Some(msg) = self.outside_input_ranges(end, h) {
+            return self.error(msg);
+        }
+        let Some(run) = self.s.run.as_mut() else {
             return self.error(
                 "fmi2DoStep: no simulation has been built (the FMU left initialisation without one)"
                     .into(),
             );
-        }
-        // With input derivatives given: from the inputs set now, extrapolated
-        // with them; else ramping from the last step's inputs to them.
-        let rates = self.input_rates.take();
-        let end = match rates {
-            Some(rates) => [0, 1].map(|k| self.s.inputs[k] + rates[k] * h),
-            None => self.s.inputs,
-        };
-        if let Some(msg) = self.outside_input_ranges(end, h) {
-            return self.error(msg);
-        }
-        let inputs = self.s.inputs;
-        let Some(run) = self.s.run.as_mut() else {
-            return Status::Error;
         };
         if rates.is_some() {
             run.hold_inputs_at(inputs);
@@ -673,17 +664,12 @@ impl Instance {
     /// their ranges, if they are.
     fn outside_input_ranges(&self, end: [f64; 2], h: f64) -> Option<String> {
         self.vars.iter().find_map(|v| match v.source {
-            Source::Input(k) => {
-                let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
-                (!(lo..=hi).contains(&end[k])).then(|| {
-                    format!(
-                        "fmi2DoStep: `{}` = {} extrapolated with its derivative over the {h} s step: {}",
-                        v.name,
-                        self.s.inputs[k],
-                        crate::params::out_of_range(&v.name, end[k], v.unit, lo, hi)
-                    )
-                })
-            }
+            Source::Input(k) => input_in_range(v, end[k]).err().map(|range| {
+                format!(
+                    "fmi2DoStep: `{}` = {} extrapolated with its derivative over the {h} s step: {range}",
+                    v.name, self.s.inputs[k]
+                )
+            }),
             _ => None,
         })
     }
@@ -708,12 +694,16 @@ impl Instance {
                  the anti-alias filters protect (measurement.cutoff = {vibration} Hz, \
                  ports.cutoff = {ports} Hz): samples this far apart fold content from above \
                  the band into it attenuated less than a hundredfold; for this step set each \
-                 cut-off that is not 0 to at most {:.1} Hz; a loop closed over the ports \
-                 wants ports.cutoff = {:.1} Hz with torque ports, {:.1} Hz with speed ports \
-                 (docs/fmu.md, Coupling at long steps)",
+                 cut-off that is not 0 to at most {:.1} Hz{}",
                 vibration.max(ports) * longest / h,
-                0.15 / h,
-                0.25 / h
+                self.variant
+                    .ports
+                    .loop_cutoff_per_step()
+                    .map_or(String::new(), |c| format!(
+                    "; a loop closed over the ports wants ports.cutoff = {:.1} Hz (docs/fmu.md, \
+                     Coupling at long steps)",
+                    c / h
+                ))
             ),
         );
         Status::Warning
@@ -969,5 +959,15 @@ fn effective_tolerance(master: Option<f64>, parameter: f64) -> (f64, Option<(Sta
             )),
         ),
         _ => (parameter, None),
+    }
+}
+
+/// `Ok` if `x` lies in the input `v`'s range, else the message naming it.
+fn input_in_range(v: &Variable, x: f64) -> Result<(), String> {
+    let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+    if (lo..=hi).contains(&x) {
+        Ok(())
+    } else {
+        Err(crate::params::out_of_range(&v.name, x, v.unit, lo, hi))
     }
 }

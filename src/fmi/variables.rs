@@ -25,6 +25,21 @@ pub enum Ports {
 }
 
 impl Ports {
+    /// The port filter's cut-off times the communication step that keeps a
+    /// drivetrain loop closed over this variant's ports stable at long steps
+    /// (docs/fmu.md, "Coupling at long steps"): a controller on the torque
+    /// ports' speeds wants the filter 80 dB down at the step's Nyquist
+    /// frequency (0.15), the master's inertias on the speed ports' torques
+    /// little delay at their couplings' mode (0.25). `None` with the speed
+    /// prescribed: no loop closes through the original FMU's ports.
+    pub fn loop_cutoff_per_step(self) -> Option<f64> {
+        match self {
+            Ports::Prescribed => None,
+            Ports::Torque => Some(0.15),
+            Ports::Speed => Some(0.25),
+        }
+    }
+
     /// The name fmu_build's `--ports` and the resources use.
     pub const NAMES: [(Ports, &'static str); 3] = [
         (Ports::Prescribed, "prescribed"),

@@ -65,9 +65,19 @@ def cycles(tmp_path_factory):
         return dict(zip(CASES, pool.map(functools.partial(figures_of, systems), CASES)))
 
 
+def tooth_ratio():
+    """1 + z_r/z_s from the tooth counts the FMU starts with (not its calculated `ratio`)."""
+    from fmpy import read_model_description
+
+    start = {v.name: v.start for v in read_model_description(str(build("torque"))).modelVariables}
+    return 1.0 + float(start["ring.teeth"]) / float(start["sun.teeth"])
+
+
 @pytest.mark.parametrize("case", CASES, ids=lambda c: f"{c[0]}-{c[1]:g}-{c[2]}-{c[3]}")
 def test_the_drive_cycle_couples_at_the_steps_system_tools_use(cycles, case):
     f = cycles[case]
+    # The ratio the errors below are taken against is the tooth ratio.
+    assert f["ratio"] == pytest.approx(tooth_ratio(), rel=1e-12)
     report("drive cycle " + " ".join(map(str, case)), **{k: f"{v:.3g}" if isinstance(v, float) else v
                                                          for k, v in f.items()})
     if case[2] != "libcosim":
