@@ -39,4 +39,4 @@ pub use outputs::{evaluate_outputs, output_specs, Measure, OutputInputs, OutputS
 pub use probe::{BearingProbe, MeshProbe, PlanetMeshes, Probe, ShaftProbe};
 pub use recording::{record, resolving_sample_rate, Recording, RunSpec};
 pub use run::{Derived, Run, RUNNING_INDICATORS};
-pub use simulation::{Sample, Simulation};
+pub use simulation::{Sample, Simulation, RATE_STEP};

@@ -140,6 +140,15 @@ impl Run {
         &self.outputs
     }
 
+    /// The first time derivatives of [`Run::outputs`] at the time reached,
+    /// the inputs held ([`Simulation::output_rates`]); the running
+    /// indicators change once a carrier revolution, so their rates are 0.
+    pub fn output_rates(&mut self) -> Vec<f64> {
+        let mut rates = self.sim.output_rates();
+        rates.extend([0.0; RUNNING_INDICATORS]);
+        rates
+    }
+
     /// Time since the start \[s\].
     pub fn time(&self) -> f64 {
         self.sim.time()

@@ -134,6 +134,11 @@ impl Rhs<'_> {
     }
 }
 
+/// The step of [`Simulation::output_rates`]'s difference \[s\]: short
+/// against the fastest mode (a microsecond), long against rounding (the
+/// state's relative change over it is some 1e-7).
+pub const RATE_STEP: f64 = 1e-9;
+
 /// A running simulation: model, integrator state and current inputs.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -163,6 +168,15 @@ pub struct Simulation {
     pub(super) notes: Vec<String>,
     /// The measurement chain, with `measurement.cutoff` set.
     chain: Option<Chain>,
+}
+
+/// The simulation's buffers for one evaluation: state, its derivative, the
+/// probe and the outputs.
+struct Scratch<'a> {
+    state: &'a mut [f64],
+    dy: &'a mut [f64],
+    probe: &'a mut Probe,
+    values: &'a mut Vec<f64>,
 }
 
 /// One sampled instant: the state and the output values in the order of
@@ -387,6 +401,15 @@ impl Simulation {
 
     /// [`Simulation::fill_outputs`] before the measurement chain.
     fn raw_outputs(&mut self, t: f64) -> Point {
+        let (rhs, w) = self.rhs();
+        let point = rhs.eval(t, w.state, w.dy, Some(w.probe));
+        rhs.outputs(&point, w.state, w.dy, w.probe, w.values);
+        point
+    }
+
+    /// The equations of motion at the present inputs, the mesh events'
+    /// sides taken from the angle itself, and the scratch to evaluate them in.
+    fn rhs(&mut self) -> (Rhs<'_>, Scratch<'_>) {
         let rhs = Rhs {
             model: &self.model,
             drive: self.drive,
@@ -396,9 +419,13 @@ impl Simulation {
             chain: self.chain.as_ref(),
             sensor: self.sensor,
         };
-        let point = rhs.eval(t, &self.state, &mut self.dy, Some(&mut self.probe));
-        rhs.outputs(&point, &self.state, &self.dy, &self.probe, &mut self.values);
-        point
+        let scratch = Scratch {
+            state: &mut self.state,
+            dy: &mut self.dy,
+            probe: &mut self.probe,
+            values: &mut self.values,
+        };
+        (rhs, scratch)
     }
 
     /// Every filter of the measurement chain in the steady state of its
@@ -439,16 +466,62 @@ impl Simulation {
         if self.segment.inputs(t) == inputs && self.segment.t1 == t {
             return;
         }
-        let angle0 = self.path(t).at(t).angle;
-        self.segment = Segment {
+        self.segment = self.held_segment(t, inputs);
+        // The last stage was evaluated with the inputs before the jump.
+        self.solver.invalidate();
+    }
+
+    /// The inputs held at `inputs` from `t` on, the angle continuous.
+    fn held_segment(&self, t: f64, inputs: [f64; 2]) -> Segment {
+        Segment {
             t0: t,
-            angle0,
+            angle0: self.path(t).at(t).angle,
             start: inputs,
             t1: t,
             end: inputs,
+        }
+    }
+
+    /// The outputs' first time derivatives at the current time, in the order
+    /// of [`Simulation::current_outputs`], along the motion with the inputs
+    /// held at their present values: the derivative from the right, which a
+    /// master extrapolating the outputs over its next step wants.
+    ///
+    /// Every output is a function g(t, y) of the state, so its rate is the
+    /// derivative of s ↦ g(t + s, y + s y′) at s = 0, taken here by the
+    /// second-order one-sided difference over [`RATE_STEP`]: exact to
+    /// rounding for the filtered outputs (linear in the filter states), and
+    /// within (ω · 2 [`RATE_STEP`])²/3 for a raw output's content at ω. A
+    /// piecewise-constant output (a contact state, a stiffness between tooth
+    /// changes) has rate 0.
+    pub fn output_rates(&mut self) -> Vec<f64> {
+        let t = self.solver.t;
+        let y = self.solver.y.clone();
+        let segment = self.segment;
+        self.segment = self.held_segment(t, segment.inputs(t));
+        let (rhs, w) = self.rhs();
+        rhs.eval_measured(t, &y, w.dy, w.probe, w.values);
+        let rate = w.dy.to_vec();
+        self.state.copy_from_slice(&y);
+        self.fill_outputs(t);
+        let g0 = self.values.clone();
+        let s = (t + RATE_STEP) - t;
+        let along = |sim: &mut Simulation, k: f64| {
+            for ((x, y), r) in sim.state.iter_mut().zip(&y).zip(&rate) {
+                *x = y + k * s * r;
+            }
+            sim.fill_outputs(t + k * s);
+            sim.values.clone()
         };
-        // The last stage was evaluated with the inputs before the jump.
-        self.solver.invalidate();
+        let (g1, g2) = (along(self, 1.0), along(self, 2.0));
+        self.segment = segment;
+        self.state.copy_from_slice(&y);
+        self.fill_outputs(t);
+        g0.iter()
+            .zip(g1)
+            .zip(g2)
+            .map(|((a, b), c)| (4.0 * b - 3.0 * a - c) / (2.0 * s))
+            .collect()
     }
 
     /// [`Simulation::advance_inputs`] with the speed prescribed: the speed

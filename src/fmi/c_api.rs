@@ -961,24 +961,42 @@ fn unsupported(comp: Option<&mut Component>, name: &str) -> Fmi2Status {
     })
 }
 
-/// Not provided by this FMU: logs that and returns fmi2Error.
+/// Partial derivatives of unknowns with respect to knowns along a seed
+/// ([`Instance::get_directional_derivative`]).
 ///
 /// # Safety
 /// `c` is NULL or a component returned by [`fmi2Instantiate`] and not yet
-/// freed, with no other call on it running (the arrays are not used).
+/// freed, with no other call on it running; `u` (`nu` value references) and
+/// `z` (`nz`) are NULL or arrays of value references, `dv` NULL or `nz`
+/// reals, `dz` NULL or `nu` reals the FMU writes, used by nothing else
+/// during the call.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     mut c: Fmi2Component,
-    _u: *const c_uint,
-    _nu: usize,
-    _z: *const c_uint,
-    _nz: usize,
-    _dv: *const f64,
-    _dz: *mut f64,
+    u: *const c_uint,
+    nu: usize,
+    z: *const c_uint,
+    nz: usize,
+    dv: *const f64,
+    mut dz: *mut f64,
 ) -> Fmi2Status {
+    const NAME: &str = "fmi2GetDirectionalDerivative";
     // SAFETY: NULL or a live component used by this call only (# Safety).
     let comp = unsafe { component(&mut c) };
-    unsupported(comp, "fmi2GetDirectionalDerivative")
+    guarded(comp, NAME, mask::DIRECTIONAL_DERIVATIVE, |comp| {
+        // SAFETY: NULL or an array of `nu` value references (# Safety).
+        let unknowns = unsafe { slice(comp, NAME, &u, nu) };
+        // SAFETY: NULL or an array of `nz` value references (# Safety).
+        let knowns = unsafe { slice(comp, NAME, &z, nz) };
+        // SAFETY: NULL or an array of `nz` reals (# Safety).
+        let seed = unsafe { slice(comp, NAME, &dv, nz) };
+        // SAFETY: NULL or an array of `nu` reals for this call alone (# Safety).
+        let out = unsafe { slice_mut(comp, NAME, &mut dz, nu) };
+        match (unknowns, knowns, seed, out) {
+            (Ok(u), Ok(z), Ok(dv), Ok(dz)) => comp.inst.get_directional_derivative(u, z, dv, dz),
+            (Err(st), ..) | (_, Err(st), ..) | (_, _, Err(st), _) | (.., Err(st)) => st,
+        }
+    })
 }
 
 /// The inputs' first time derivatives for the next fmi2DoStep, which then
@@ -1013,22 +1031,37 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     })
 }
 
-/// Not provided by this FMU: logs that and returns fmi2Error.
+/// The outputs' first time derivatives at the time reached
+/// ([`Instance::get_real_output_derivatives`]).
 ///
 /// # Safety
 /// `c` is NULL or a component returned by [`fmi2Instantiate`] and not yet
-/// freed, with no other call on it running (the arrays are not used).
+/// freed, with no other call on it running; if `n > 0`, `vr` and `order` are
+/// NULL or arrays of `n` value references and orders, `v` NULL or `n` reals
+/// the FMU writes, used by nothing else during the call.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     mut c: Fmi2Component,
-    _vr: *const c_uint,
-    _n: usize,
-    _order: *const c_int,
-    _v: *mut f64,
+    vr: *const c_uint,
+    n: usize,
+    order: *const c_int,
+    mut v: *mut f64,
 ) -> Fmi2Status {
+    const NAME: &str = "fmi2GetRealOutputDerivatives";
     // SAFETY: NULL or a live component used by this call only (# Safety).
     let comp = unsafe { component(&mut c) };
-    unsupported(comp, "fmi2GetRealOutputDerivatives")
+    guarded(comp, NAME, mask::OUTPUT_DERIVATIVES, |comp| {
+        // SAFETY: NULL or an array of `n` value references (# Safety).
+        let vrs = unsafe { slice(comp, NAME, &vr, n) };
+        // SAFETY: NULL or an array of `n` orders (# Safety).
+        let orders = unsafe { slice(comp, NAME, &order, n) };
+        // SAFETY: NULL or an array of `n` reals for this call alone (# Safety).
+        let out = unsafe { slice_mut(comp, NAME, &mut v, n) };
+        match (vrs, orders, out) {
+            (Ok(vr), Ok(o), Ok(x)) => comp.inst.get_real_output_derivatives(vr, o, x),
+            (Err(st), ..) | (_, Err(st), _) | (.., Err(st)) => st,
+        }
+    })
 }
 
 /// # Safety

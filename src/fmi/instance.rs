@@ -9,6 +9,9 @@ use super::variables::{
 use crate::dynamics::run::{DecodeError, Decoder, Encoder, Run, SimulationError};
 use crate::params::{Kind, Params, Value, PARAMETERS};
 
+mod derivatives;
+pub use derivatives::MAX_OUTPUT_DERIVATIVE_ORDER;
+
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
@@ -58,6 +61,8 @@ pub mod mask {
     pub const GET: u8 = m(&[Initialization, StepComplete, StepFailed, Terminated]);
     pub const DO_STEP: u8 = m(&[StepComplete]);
     pub const INPUT_DERIVATIVES: u8 = m(&[Initialization, StepComplete]);
+    pub const OUTPUT_DERIVATIVES: u8 = m(&[StepComplete, StepFailed, Terminated]);
+    pub const DIRECTIONAL_DERIVATIVE: u8 = GET;
     pub const STATUS: u8 = m(&[StepComplete, StepFailed, Terminated]);
     pub const TERMINATE: u8 = m(&[StepComplete, StepFailed, Error]);
     /// Everything but fmi2Fatal (after which only fmi2FreeInstance remains).
@@ -306,19 +311,23 @@ impl Instance {
         if self.s.run.is_some() {
             return Ok(());
         }
-        let mut p = self.s.params.clone();
-        let (tolerance, note) = effective_tolerance(self.s.tolerance, p.simulation_tolerance);
-        p.simulation_tolerance = tolerance;
+        let (_, note) = effective_tolerance(self.s.tolerance, self.s.params.simulation_tolerance);
         if let Some((status, note)) = note {
             self.log(status, &note);
         }
-        let run =
-            Run::start(&p, self.variant.ports.drive(), self.s.inputs).map_err(|e| e.to_string())?;
+        let run = self.start(&self.s.params, self.s.inputs)?;
         for w in run.notes() {
             self.log(Status::Warning, w);
         }
         self.s.run = Some(run);
         Ok(())
+    }
+
+    /// The run these parameters and inputs start, at the master's tolerance.
+    fn start(&self, params: &Params, inputs: [f64; 2]) -> Result<Run, String> {
+        let mut p = params.clone();
+        p.simulation_tolerance = effective_tolerance(self.s.tolerance, p.simulation_tolerance).0;
+        Run::start(&p, self.variant.ports.drive(), inputs).map_err(|e| e.to_string())
     }
 
     pub fn terminate(&mut self) -> Status {
@@ -379,7 +388,11 @@ impl Instance {
     }
 
     fn real_value(&self, v: &Variable) -> f64 {
-        let run = self.s.run.as_ref();
+        self.real_value_in(v, self.s.run.as_ref())
+    }
+
+    /// A Real variable's value with `run` as the simulation.
+    fn real_value_in(&self, v: &Variable, run: Option<&Run>) -> f64 {
         let derived = run.map(Run::derived);
         match v.source {
             Source::Parameter(i) => match self.s.params.get(i) {

@@ -9,7 +9,7 @@ mod model_description;
 mod resources;
 mod variables;
 
-pub use instance::{mask, Instance, Logger, Phase, Snapshot, Status};
+pub use instance::{mask, Instance, Logger, Phase, Snapshot, Status, MAX_OUTPUT_DERIVATIVE_ORDER};
 pub use model_description::{guid, model_description_xml, LOG_CATEGORIES, MODEL_IDENTIFIER};
 pub use resources::{resources_text, variant_from_resources, RESOURCES_FILE};
 pub use variables::{

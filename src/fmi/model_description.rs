@@ -5,6 +5,7 @@ use std::io::Cursor;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
+use super::instance::MAX_OUTPUT_DERIVATIVE_ORDER;
 use super::variables::{variables, Ports, Role, VarType, Variable, Variant};
 use crate::params::Value;
 
@@ -134,19 +135,20 @@ pub fn model_description_xml(variant: impl Into<Variant>) -> String {
         ("variableNamingConvention", "structured"),
         ("numberOfEventIndicators", "0"),
     ]);
+    let derivative_order = MAX_OUTPUT_DERIVATIVE_ORDER.to_string();
     let written = root.write_inner_content(|w| {
         w.create_element("CoSimulation")
             .with_attributes([
                 ("modelIdentifier", MODEL_IDENTIFIER),
                 ("canHandleVariableCommunicationStepSize", "true"),
                 ("canInterpolateInputs", "true"),
-                ("maxOutputDerivativeOrder", "0"),
+                ("maxOutputDerivativeOrder", derivative_order.as_str()),
                 ("canRunAsynchronuously", "false"),
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
                 ("canNotUseMemoryManagementFunctions", "true"),
                 ("canGetAndSetFMUstate", "true"),
                 ("canSerializeFMUstate", "true"),
-                ("providesDirectionalDerivative", "false"),
+                ("providesDirectionalDerivative", "true"),
             ])
             .write_empty()?;
         write_units(w, &vars)?;

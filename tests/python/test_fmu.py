@@ -313,6 +313,44 @@ def test_declared_dependencies_hold(model):
     g.free()
 
 
+def test_output_and_directional_derivatives(model):
+    """maxOutputDerivativeOrder 1 and providesDirectionalDerivative, through
+    the binary: fmi2GetRealOutputDerivatives at t against the central
+    difference of the outputs the FMU reaches δ before and after t;
+    fmi2GetDirectionalDerivative in Initialization Mode against the sun's
+    torque balance at the static start (r_b,s Σ ∂F_sp/∂T = 1), and 0 after it
+    (no direct feedthrough, as the test above checks on the values)."""
+    cs = model.md.coSimulation
+    assert cs.maxOutputDerivativeOrder == 1 and cs.providesDirectionalDerivative
+    names = ["sun.vx", "planet[1].ay", "sensor.acceleration", "mesh.sun_planet[1].force", "output_torque"]
+    g = Gearbox(model)
+    g.fmu.setupExperiment(tolerance=1e-10, startTime=0.0)
+    g.fmu.enterInitializationMode()
+    forces = g.vrs([f"mesh.sun_planet[{k}].force" for k in (1, 2, 3)])
+    slope = g.fmu.getDirectionalDerivative(forces, g.vrs(["input_torque"]), [1.0])
+    values = {n: g.get([n])[0] for n in ["gear.module", "gear.pressure_angle"]}
+    z_sun = g.fmu.getInteger([model.vr["sun.teeth"]])[0]
+    r_sun = values["gear.module"] * z_sun * math.cos(values["gear.pressure_angle"]) / 2.0
+    g.fmu.exitInitializationMode()
+    delta = 2e-8
+    t = 0.002 - delta
+    g.run(np.append(grid(0.0, 0.0019, STEP), t), names)
+    before = g.get(names)
+    g.fmu.doStep(t, delta)
+    rates = np.array(g.fmu.getRealOutputDerivatives(g.vrs(names), [1] * len(names)))
+    after_step = g.fmu.getDirectionalDerivative(g.vrs(names), g.vrs(["input_torque", "input_speed"]), [1.0, 1.0])
+    g.fmu.doStep(t + delta, delta)
+    difference = (g.get(names) - before) / (2.0 * delta)
+    error = np.abs(rates - difference) / np.abs(difference)
+    report("output derivatives", **{n: f"{r:.6e} against {d:.6e} ({e:.1e})" for n, r, d, e in zip(names, rates, difference, error)},
+           balance=f"{r_sun * sum(slope):.9f}")
+    assert np.all(error < 1e-4), error
+    assert abs(r_sun * sum(slope) - 1.0) < 1e-5
+    assert list(after_step) == [0.0] * len(names)
+    assert not g.errors()
+    g.free()
+
+
 # ---------------------------------------------------------------------------
 # 2. FMU against the CLI
 
@@ -614,6 +652,21 @@ ERROR_CASES = {
         lambda g: g.fmu.setReal([g.model.vr["output_torque"]], [1.0]),
         True,
         ["output_torque", "cannot be set"],
+    ),
+    "output derivative of order 2": (
+        lambda g: g.fmu.getRealOutputDerivatives([g.model.vr["sun.vy"]], [2]),
+        True,
+        ["order = 2", "sun.vy", "allowed 1 (maxOutputDerivativeOrder)"],
+    ),
+    "output derivatives before the first step": (
+        lambda g: g.fmu.getRealOutputDerivatives([g.model.vr["sun.vy"]], [1]),
+        False,
+        ["fmi2GetRealOutputDerivatives", "not allowed in state Instantiated"],
+    ),
+    "directional derivative of an input": (
+        lambda g: g.fmu.getDirectionalDerivative([g.model.vr["input_torque"]], [g.model.vr["input_speed"]], [1.0]),
+        True,
+        ["`input_torque` (Input) is not an unknown here: allowed outputs"],
     ),
 }
 
