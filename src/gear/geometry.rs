@@ -45,11 +45,14 @@ pub struct BasicRack {
     pub dedendum: f64,
 }
 
+/// The cutting rack's tip rounding ρ_fP* in modules (ISO 53 profile A).
+pub const RACK_TIP_ROUNDING: f64 = 0.25;
+
 impl BasicRack {
     /// Depth h_FfP* of the cutting rack's straight flank below its reference
-    /// line, in modules: the dedendum less the standard 0.25 of tip rounding.
+    /// line, in modules: the dedendum less the tip rounding.
     pub fn straight_flank(&self) -> f64 {
-        self.dedendum - 0.25
+        self.dedendum - RACK_TIP_ROUNDING
     }
 }
 
@@ -210,6 +213,14 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// The external pair of `driver` and `driven` at the working centre
+    /// distance of their profile shifts (no backlash), checked as the set's
+    /// meshes are.
+    pub fn external_pair(driver: Gear, driven: Gear) -> Result<Mesh, GeometryError> {
+        let a = working_centre_distance(MeshKind::External, &driven, &driver);
+        external_mesh(driver, driven, a)
+    }
+
     /// Base pitch, the same on both gears \[m\].
     pub fn base_pitch(&self) -> f64 {
         self.driver.base_pitch()

@@ -1,20 +1,25 @@
 //! Gears: involute geometry, potential-energy tooth and mesh stiffness,
-//! tooth-root crack.
+//! tooth-root crack, ISO 6336 load rating.
 mod geometry;
 mod mesh_stiffness;
 mod quadrature;
+mod rating;
 mod set;
 mod tooth;
 
 pub use geometry::{
     inverse_involute, involute, speed_ratio, BasicRack, Gear, GeometryError, Mesh, MeshKind,
-    PlanetaryGeometry,
+    PlanetaryGeometry, RACK_TIP_ROUNDING,
 };
 pub use mesh_stiffness::{
     pair_stiffness, CrackedFlanks, CrackedMember, Flank, MeshCrack, MeshStiffness, MeshTeeth,
     PairTable, ToothPair,
 };
 pub use quadrature::GaussLegendre;
+pub use rating::{
+    contact_factors, tangential_force, ContactFactors, ContactRating, RatingMaterial, RootRating,
+    ToothRootForm, REVERSED_BENDING, TEST_GEAR_STRESS_CORRECTION, UNLOADED_SAFETY,
+};
 pub use set::{GearSetError, GearSetStiffness};
 pub use tooth::{
     Crack, CrackError, Material, Tooth, ToothCompliance, ToothPoint, FOUNDATION_VALIDITY,

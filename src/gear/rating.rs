@@ -1,0 +1,410 @@
+//! Load capacity of the spur meshes after ISO 6336, Method B: the contact
+//! (pitting) stress of ISO 6336-2 and the tooth-root stress of ISO 6336-3 at
+//! a tooth force, and their safety factors against the material's endurance
+//! limits.
+//!
+//! The model gives the mesh force itself, with its dynamics and the load
+//! sharing between the planets, so the ISO load factors that stand for them
+//! (K_v, K_γ, K_Hα, K_Fα) are those of the force, and only the application
+//! factor K_A multiplies it. The face load factors are 1: the model is plane
+//! and the teeth carry their load evenly across the face. The permissible
+//! stresses are those of long life at reference conditions (life,
+//! lubrication, roughness, size and notch-sensitivity factors 1), so the
+//! safety factors are the endurance-limit ones.
+
+use std::f64::consts::PI;
+
+use super::geometry::{Gear, Mesh, MeshKind, RACK_TIP_ROUNDING};
+
+/// The stress correction factor of the reference test gear, Y_ST (ISO 6336-3).
+pub const TEST_GEAR_STRESS_CORRECTION: f64 = 2.0;
+
+/// The mean stress influence factor Y_M of a tooth bent both ways once a
+/// revolution, an idler such as a planet (ISO 6336-3, case-hardened steel:
+/// 0.7 of the one-way endurance).
+pub const REVERSED_BENDING: f64 = 0.7;
+
+/// A safety factor where a tooth carries nothing: the ratio has no finite
+/// value there, the output this.
+pub const UNLOADED_SAFETY: f64 = 1e6;
+
+/// The gears' material for the rating.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RatingMaterial {
+    /// Young's modulus \[Pa\] and Poisson's ratio of both gears.
+    pub youngs_modulus: f64,
+    pub poisson_ratio: f64,
+    /// Contact endurance limit σ_H,lim \[Pa\] (ISO 6336-5).
+    pub contact_limit: f64,
+    /// Nominal bending endurance limit σ_F,lim \[Pa\] (ISO 6336-5).
+    pub root_limit: f64,
+}
+
+/// The factors of ISO 6336-2's contact stress of one mesh.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactFactors {
+    /// Zone factor Z_H.
+    pub zone: f64,
+    /// Elasticity factor Z_E \[√Pa\].
+    pub elasticity: f64,
+    /// Contact ratio factor Z_ε.
+    pub contact_ratio: f64,
+    /// Single pair tooth contact factors of the driver and the driven gear
+    /// (Z_B of the pinion, Z_D of the wheel; 1 for an internal gear).
+    pub single_pair: [f64; 2],
+}
+
+/// The contact rating of one mesh: σ_H = Z_H Z_E Z_ε Z_B √(F_t K_A (u+1)/(d_1 b u)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactRating {
+    pub factors: ContactFactors,
+    /// σ_H / √F_t without K_A \[√Pa/√N\], at the more stressed gear.
+    per_root_force: f64,
+    limit: f64,
+}
+
+impl ContactRating {
+    /// The rating of `mesh` with face width `face_width` \[m\].
+    pub fn of(mesh: &Mesh, face_width: f64, material: &RatingMaterial) -> ContactRating {
+        let factors = contact_factors(mesh, material);
+        let (pinion, wheel) = pinion_and_wheel(mesh);
+        let u = f64::from(wheel.teeth) / f64::from(pinion.teeth);
+        let sign = if mesh.kind == MeshKind::Internal {
+            -1.0
+        } else {
+            1.0
+        };
+        let d1 = 2.0 * pinion.pitch_radius;
+        let nominal = factors.zone
+            * factors.elasticity
+            * factors.contact_ratio
+            * ((u + sign) / (d1 * face_width * u)).sqrt();
+        let single = factors.single_pair[0].max(factors.single_pair[1]);
+        ContactRating {
+            factors,
+            per_root_force: single * nominal,
+            limit: material.contact_limit,
+        }
+    }
+
+    /// The contact stress σ_H \[Pa\] at the transverse tangential force
+    /// `tangential_force` F_t \[N\] (on the reference circle) and the
+    /// application factor K_A.
+    pub fn stress(&self, tangential_force: f64, application: f64) -> f64 {
+        self.per_root_force * (tangential_force.max(0.0) * application).sqrt()
+    }
+
+    /// The safety factor S_H = σ_H,lim / σ_H at a contact stress \[Pa\].
+    pub fn safety(&self, stress: f64) -> f64 {
+        safety(self.limit, stress)
+    }
+}
+
+/// The tooth-root rating of one gear in one mesh: σ_F = F_t K_A Y_F Y_S / (b m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RootRating {
+    pub form: ToothRootForm,
+    /// σ_F / F_t without K_A \[1/m²\].
+    per_force: f64,
+    /// The permissible root stress without safety, σ_F,lim Y_ST Y_M \[Pa\].
+    limit: f64,
+}
+
+impl RootRating {
+    /// The root rating of the external gear `gear` in `mesh`, loaded at its
+    /// outer point of single pair contact, bent one way (`mean_stress` Y_M 1)
+    /// or both ([`REVERSED_BENDING`]).
+    pub fn of(
+        mesh: &Mesh,
+        gear: &Gear,
+        face_width: f64,
+        material: &RatingMaterial,
+        mean_stress: f64,
+    ) -> RootRating {
+        let form = ToothRootForm::at(gear, outer_single_contact_radius(mesh, gear));
+        RootRating {
+            form,
+            per_force: form.form_factor * form.stress_correction / (face_width * gear.rack.module),
+            limit: material.root_limit * TEST_GEAR_STRESS_CORRECTION * mean_stress,
+        }
+    }
+
+    /// The root stress σ_F \[Pa\] at the transverse tangential force
+    /// `tangential_force` \[N\] and the application factor K_A.
+    pub fn stress(&self, tangential_force: f64, application: f64) -> f64 {
+        self.per_force * tangential_force.max(0.0) * application
+    }
+
+    /// The safety factor S_F = σ_F,lim Y_ST Y_M / σ_F at a root stress \[Pa\].
+    pub fn safety(&self, stress: f64) -> f64 {
+        safety(self.limit, stress)
+    }
+}
+
+fn safety(limit: f64, stress: f64) -> f64 {
+    if stress * UNLOADED_SAFETY <= limit {
+        UNLOADED_SAFETY
+    } else {
+        limit / stress
+    }
+}
+
+/// The critical root section of an external spur gear after ISO 6336-3
+/// Method B, where the 30° tangent touches the fillet the basic rack
+/// generates, and the form and stress correction factors of a load at a
+/// radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ToothRootForm {
+    /// Angle ϑ of the tangent's iteration \[rad\].
+    pub theta: f64,
+    /// Tooth root chord s_Fn at the critical section \[m\].
+    pub chord: f64,
+    /// Fillet radius ρ_F there \[m\].
+    pub fillet_radius: f64,
+    /// Bending moment arm h_Fe of the load \[m\].
+    pub moment_arm: f64,
+    /// Form factor Y_F.
+    pub form_factor: f64,
+    /// Stress correction factor Y_S.
+    pub stress_correction: f64,
+}
+
+impl ToothRootForm {
+    /// The root section of `gear` (external, cut by its basic rack with tip
+    /// rounding ρ_fP = [`RACK_TIP_ROUNDING`] m) and the factors of a
+    /// load at radius `load_radius` \[m\] on its flank.
+    pub fn at(gear: &Gear, load_radius: f64) -> ToothRootForm {
+        let (g, h) = fillet_centre(gear);
+        let z = f64::from(gear.teeth);
+        // ϑ = 2G/z tan ϑ − H: a contraction (|2G/z| sec² ϑ ≈ 0.1) from π/6.
+        let mut theta = PI / 6.0;
+        for _ in 0..100 {
+            let next = 2.0 * g / z * theta.tan() - h;
+            let done = (next - theta).abs() < 1e-15;
+            theta = next;
+            if done {
+                break;
+            }
+        }
+        ToothRootForm::with_tangent(gear, load_radius, theta)
+    }
+
+    /// [`ToothRootForm::at`] with the tangent's angle ϑ given.
+    fn with_tangent(gear: &Gear, load_radius: f64, theta: f64) -> ToothRootForm {
+        let (m, alpha) = (gear.rack.module, gear.rack.pressure_angle);
+        let z = f64::from(gear.teeth);
+        let rho_fp = RACK_TIP_ROUNDING;
+        let (g, _) = fillet_centre(gear);
+        let chord = z * (PI / 3.0 - theta).sin() + 3f64.sqrt() * (g / theta.cos() - rho_fp);
+        let fillet = rho_fp + 2.0 * g * g / (theta.cos() * (z * theta.cos().powi(2) - 2.0 * g));
+        // The load's direction at its radius: the pressure angle there less
+        // the half tooth angle.
+        let alpha_e = (gear.base_radius / load_radius).acos();
+        let gamma = gear.half_tooth_angle(load_radius);
+        let alpha_fe = alpha_e - gamma;
+        let d_e = 2.0 * load_radius / m;
+        let arm = 0.5
+            * ((gamma.cos() - gamma.sin() * alpha_fe.tan()) * d_e
+                - z * (PI / 3.0 - theta).cos()
+                - g / theta.cos()
+                + rho_fp);
+        let form_factor = 6.0 * arm * alpha_fe.cos() / (chord * chord * alpha.cos());
+        let l = chord / arm;
+        let q = chord / (2.0 * fillet);
+        ToothRootForm {
+            theta,
+            chord: chord * m,
+            fillet_radius: fillet * m,
+            moment_arm: arm * m,
+            form_factor,
+            stress_correction: (1.2 + 0.13 * l) * q.powf(1.0 / (1.21 + 2.3 / l)),
+        }
+    }
+}
+
+/// ISO 6336-3's G and H of the basic rack's fillet centre, in modules:
+/// G = ρ_fP − h_fP + x, H = 2/z (π/2 − E) − π/3 with
+/// E = π/4 − h_fP tan α − (1 − sin α) ρ_fP / cos α (no protuberance).
+fn fillet_centre(gear: &Gear) -> (f64, f64) {
+    let (h_fp, alpha) = (gear.rack.dedendum, gear.rack.pressure_angle);
+    let rho_fp = RACK_TIP_ROUNDING;
+    let e = PI / 4.0 - h_fp * alpha.tan() - (1.0 - alpha.sin()) * rho_fp / alpha.cos();
+    let h = 2.0 / f64::from(gear.teeth) * (PI / 2.0 - e) - PI / 3.0;
+    (rho_fp - h_fp + gear.profile_shift, h)
+}
+
+/// The factors of the contact stress of `mesh`.
+pub fn contact_factors(mesh: &Mesh, material: &RatingMaterial) -> ContactFactors {
+    let alpha_t = mesh.driver.rack.pressure_angle;
+    let alpha_w = mesh.pressure_angle;
+    let zone = (2.0 * alpha_w.cos() / (alpha_t.cos().powi(2) * alpha_w.sin())).sqrt();
+    let (e, nu) = (material.youngs_modulus, material.poisson_ratio);
+    let elasticity = (1.0 / (PI * 2.0 * (1.0 - nu * nu) / e)).sqrt();
+    let contact_ratio = ((4.0 - mesh.contact_ratio()) / 3.0).sqrt();
+    // The relative curvature at the pitch point and at each gear's inner
+    // point of single pair contact (nearest its root, where the flank is
+    // most curved): the Hertz stress goes with its square root.
+    let pb = mesh.base_pitch();
+    let at_pitch = relative_curvature(mesh, mesh.driver.base_radius * alpha_w.tan());
+    let single = |rho: f64| (relative_curvature(mesh, rho) / at_pitch).sqrt().max(1.0);
+    let driven = match mesh.kind {
+        MeshKind::External => single(mesh.rho_start + pb),
+        MeshKind::Internal => 1.0,
+    };
+    ContactFactors {
+        zone,
+        elasticity,
+        contact_ratio,
+        single_pair: [single(mesh.rho_end - pb), driven],
+    }
+}
+
+/// 1/ρ_1 ± 1/ρ_2 at driver line-of-action coordinate `rho` \[1/m\]: the flanks'
+/// radii of curvature are their line-of-action coordinates, the internal
+/// gear's flank concave.
+fn relative_curvature(mesh: &Mesh, rho: f64) -> f64 {
+    let other = mesh.driven_rho(rho);
+    match mesh.kind {
+        MeshKind::External => 1.0 / rho + 1.0 / other,
+        MeshKind::Internal => 1.0 / rho - 1.0 / other,
+    }
+}
+
+/// Pinion (fewer teeth) and wheel of a mesh (the internal gear is the wheel).
+fn pinion_and_wheel(mesh: &Mesh) -> (&Gear, &Gear) {
+    if mesh.kind == MeshKind::Internal || mesh.driver.teeth <= mesh.driven.teeth {
+        (&mesh.driver, &mesh.driven)
+    } else {
+        (&mesh.driven, &mesh.driver)
+    }
+}
+
+/// The radius on `gear` of its outer point of single pair contact in `mesh`
+/// (nearest its tip, where one pair alone carries the load with the longest
+/// arm) \[m\].
+fn outer_single_contact_radius(mesh: &Mesh, gear: &Gear) -> f64 {
+    let pb = mesh.base_pitch();
+    if gear == &mesh.driver {
+        gear.radius_at(mesh.rho_start + pb)
+    } else {
+        gear.radius_at(mesh.driven_rho(mesh.rho_end - pb))
+    }
+}
+
+/// The transverse tangential force on the reference circle, F_t = F_bn cos α
+/// \[N\], of a force `normal_force` along the line of action: the same torque
+/// on the reference radius as on the base radius.
+pub fn tangential_force(normal_force: f64, gear: &Gear) -> f64 {
+    normal_force * gear.rack.pressure_angle.cos()
+}
+
+#[cfg(test)]
+mod tests {
+    //! Against the DIN 3990 / ISO 6336 Method B case of the open-source
+    //! `din3990` package's test (github.com/hanslhansl/din3990,
+    //! tests/test_1.py): m 4 mm, z 19/104, x 0.5/0.15, α 20°, basic rack
+    //! 1/1.25/0.25, b 48.64 mm, 55 kW at 980 rpm (F_t 14 103.4 N), its
+    //! intermediate values printed to 16 digits. It loads the root at the
+    //! tip (Y_Fa, Y_Sa); the section and the factors' formulas are those of
+    //! any load radius. Its ϑ is the fifth iterate of the tangent's fixed
+    //! point (7e-6 from the limit, which this module iterates to and checks
+    //! as the fixed point); at that ϑ the section and the factors agree to
+    //! rounding.
+    use super::*;
+    use crate::gear::BasicRack;
+
+    const RACK: BasicRack = BasicRack {
+        module: 4e-3,
+        pressure_angle: 20.0 * PI / 180.0,
+        addendum: 1.0,
+        dedendum: 1.25,
+    };
+
+    fn pair() -> Mesh {
+        let pinion = Gear::new(19, false, 0.5, RACK);
+        let wheel = Gear::new(104, false, 0.15, RACK);
+        Mesh::external_pair(pinion, wheel).unwrap()
+    }
+
+    fn close(what: &str, x: f64, expected: f64, tolerance: f64) {
+        let error = (x / expected - 1.0).abs();
+        println!("{what}: {x} against {expected} ({error:.1e})");
+        assert!(
+            error < tolerance,
+            "{what}: {x} against {expected} ({error:e})"
+        );
+    }
+
+    #[test]
+    fn root_section_and_factors_at_the_tip() {
+        let mesh = pair();
+        let expected = [
+            (
+                48.10260415904784,
+                8.748743355951145,
+                1.3161477577049423,
+                8.174657642839318,
+                2.246336378902072,
+                1.9147262565947287,
+                -0.8982067258510578,
+            ),
+            (
+                56.99835389167487,
+                9.239504610725831,
+                1.325999192893118,
+                7.834245947926714,
+                2.1616566798058514,
+                2.008781657562889,
+                -1.0199780734892394,
+            ),
+        ];
+        for (gear, e) in [mesh.driver, mesh.driven].iter().zip(expected) {
+            let f = ToothRootForm::at(gear, gear.tip_radius);
+            let (g, h) = fillet_centre(gear);
+            assert!((h - e.6).abs() < 1e-15, "H: {h} against {}", e.6);
+            let z = f64::from(gear.teeth);
+            let residual = f.theta - (2.0 * g / z * f.theta.tan() - h);
+            assert!(
+                residual.abs() < 1e-13,
+                "ϑ is not the fixed point: {residual:e}"
+            );
+            close("ϑ", f.theta.to_degrees(), e.0, 1e-5);
+            // At their ϑ the section and the factors agree to rounding.
+            let f = ToothRootForm::with_tangent(gear, gear.tip_radius, e.0.to_radians());
+            close("s_Fn", f.chord * 1e3, e.1, 1e-12);
+            close("ρ_F", f.fillet_radius * 1e3, e.2, 1e-12);
+            close("h_Fa", f.moment_arm * 1e3, e.3, 1e-12);
+            close("Y_Fa", f.form_factor, e.4, 1e-12);
+            close("Y_Sa", f.stress_correction, e.5, 1e-12);
+        }
+    }
+
+    #[test]
+    fn contact_factors_and_nominal_stress() {
+        let mesh = pair();
+        let steel = RatingMaterial {
+            youngs_modulus: 206e9,
+            poisson_ratio: 0.3,
+            contact_limit: 1500e6,
+            root_limit: 430e6,
+        };
+        let f = contact_factors(&mesh, &steel);
+        close("ε_α", mesh.contact_ratio(), 1.5363235945832296, 1e-9);
+        close("Z_H", f.zone, 2.3959406670899934, 1e-9);
+        close("Z_ε", f.contact_ratio, 0.906214912960638, 1e-9);
+        close("Z_B", f.single_pair[0], 1.00554704549864, 1e-9);
+        // M2 = 0.8836 < 1: Z_D = 1.
+        assert_eq!(f.single_pair[1], 1.0);
+        // Z_E of steel on steel, which DIN 3990 rounds to 189.8 √(N/mm²).
+        close("Z_E", f.elasticity / 1e3, 189.8, 1e-4);
+        let rating = ContactRating::of(&mesh, 48.64e-3, &steel);
+        let sigma_h0 = rating.stress(14103.41869503906, 1.0) / f.single_pair[0];
+        close(
+            "σ_H0",
+            sigma_h0 * 189.8e3 / f.elasticity / 1e6,
+            875.3827378988153,
+            1e-9,
+        );
+        close("S_H", rating.safety(1000e6), 1.5, 1e-12);
+    }
+}
