@@ -26,7 +26,7 @@ use nalgebra::DVector;
 use super::kinematics::{EndTorques, Inputs, Kinematics, Stiffness};
 use super::probe::{BearingProbe, MeshProbe, Probe};
 use super::support_forces::{support_laws, SupportLaw, SupportState};
-use crate::gear::{Flank, GearSetStiffness};
+use crate::gear::{Flank, GearSetStiffness, SetRating};
 use crate::params::{CrackedGear, MeshModel, Params};
 use crate::system::{
     mesh_force, operating_points, planet_offset, Body, Central, PlanetarySystem, SystemError,
@@ -62,6 +62,8 @@ impl CrackContact {
 #[derive(Debug, Clone)]
 pub struct DynamicModel {
     pub system: PlanetarySystem,
+    /// The ISO 6336 rating of the meshes at their forces.
+    pub rating: SetRating,
     gears: GearSetStiffness,
     inv_mass: Vec<f64>,
     /// Per planet and mesh (sun, ring): (sin, cos) of 2π times the mesh's
@@ -132,7 +134,9 @@ impl DynamicModel {
         let b = &system.bodies;
         let carried = b.carrier.mass + system.planets.len() as f64 * b.planet.mass;
         let weight = [carried, 0.0, b.sun.mass].map(|mass| [0.0, -mass * p.operating_gravity]);
+        let rating = SetRating::from_params(p, g);
         Ok(DynamicModel {
+            rating,
             inv_mass: m.iter().map(|x| 1.0 / x).collect(),
             phase_trig,
             mesh_damping: damping.mesh,

@@ -12,7 +12,8 @@ use std::f64::consts::PI;
 
 use super::kinematics::Kinematics;
 use super::model::DynamicModel;
-use super::probe::Probe;
+use super::probe::{PlanetMeshes, Probe};
+use crate::gear::SetRating;
 use crate::system::{planet_offset, Central};
 
 /// One output variable.
@@ -251,7 +252,50 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
     ));
     out.push(port("output_speed", "rad/s", "carrier (output) speed"));
     out.extend(energy_specs());
+    out.extend(SetRating::OUTPUTS.iter().map(|(name, unit, description)| {
+        spec(format!("rating.{name}"), unit, (*description).into())
+    }));
     out
+}
+
+/// Where the ISO 6336 rating reads the mesh forces among the outputs and
+/// writes its values: the rating follows the forces as the outputs give
+/// them, through the measurement chain when it is on (band-limited forces,
+/// band-limited stresses), so it is refreshed after the chain.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct RatingSlots {
+    sun_planet: Vec<usize>,
+    ring_planet: Vec<usize>,
+    first: usize,
+}
+
+impl RatingSlots {
+    pub(super) fn new(planets: usize) -> RatingSlots {
+        let specs = output_specs(planets);
+        let at = |name: &str| {
+            specs
+                .iter()
+                .position(|o| o.name == name)
+                .expect("the rating's outputs are in the table")
+        };
+        let forces = |mesh: &str| -> Vec<usize> {
+            (1..=planets)
+                .map(|k| at(&format!("mesh.{mesh}[{k}].force")))
+                .collect()
+        };
+        RatingSlots {
+            sun_planet: forces("sun_planet"),
+            ring_planet: forces("ring_planet"),
+            first: at(&format!("rating.{}", SetRating::OUTPUTS[0].0)),
+        }
+    }
+
+    /// Rewrites the rating in `values` from the mesh forces there.
+    pub(super) fn refresh(&self, rating: &SetRating, values: &mut [f64]) {
+        let most = |slots: &[usize]| slots.iter().fold(0.0f64, |m, &i| m.max(values[i].abs()));
+        let rated = rating.at(most(&self.sun_planet), most(&self.ring_planet));
+        values[self.first..self.first + rated.len()].copy_from_slice(&rated);
+    }
 }
 
 /// The energy books (docs/model.md §6, "Energy books"): what crosses the
@@ -397,6 +441,14 @@ pub fn evaluate_outputs(x: &OutputInputs<'_>, out: &mut Vec<f64>) {
         pr.dissipation + shaft_loss,
         kinetic + pr.potential_energy + shaft_energy,
     ]);
+    let most = |force: fn(&PlanetMeshes) -> f64| {
+        pr.meshes.iter().fold(0.0f64, |m, n| m.max(force(n).abs()))
+    };
+    out.extend(
+        x.model
+            .rating
+            .at(most(|n| n.sun_planet.force), most(|n| n.ring_planet.force)),
+    );
 }
 
 /// Radial housing acceleration at the sensor: the ring's own acceleration

@@ -10,7 +10,7 @@ use crate::system::{response_sample_rate, PlanetarySystem, SystemError};
 /// A run's sampled outputs after the settling time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Recording {
-    /// Sample times \[s\], from the end of settling.
+    /// Sample times since the start \[s\], after the settling.
     pub time: Vec<f64>,
     /// Output names, as in [`super::outputs::output_specs`].
     pub names: Vec<String>,

@@ -24,7 +24,7 @@
 use super::measurement::AntiAlias;
 use super::simulation::Simulation;
 use crate::analysis::RevolutionIndicators;
-use crate::gear::PlanetaryGeometry;
+use crate::gear::{PlanetaryGeometry, RatingValues};
 use crate::params::{Params, Value};
 use crate::system::{modal_analysis, response_sample_rate};
 
@@ -147,6 +147,16 @@ impl Run {
         let mut rates = self.sim.output_rates();
         rates.extend([0.0; RUNNING_INDICATORS]);
         rates
+    }
+
+    /// The ISO 6336 rating among [`Run::outputs`] (the last of
+    /// [`output_specs`]).
+    pub fn rating(&self) -> RatingValues {
+        let end = self.outputs.len() - RUNNING_INDICATORS;
+        let mut values = RatingValues::default();
+        let n = values.len();
+        values.copy_from_slice(&self.outputs[end - n..end]);
+        values
     }
 
     /// Time since the start \[s\].

@@ -11,7 +11,7 @@ use super::kinematics::{EndTorques, Inputs, Kinematics, Stiffness};
 use super::measurement::Chain;
 use super::mesh_events::{AnglePath, Event, Segment, Sides};
 use super::model::DynamicModel;
-use super::outputs::{evaluate_outputs, output_specs, OutputInputs};
+use super::outputs::{evaluate_outputs, output_specs, OutputInputs, RatingSlots};
 use super::probe::Probe;
 use super::start::{compliance_per_torque, ignored_crack, start_notes};
 use crate::params::{out_of_range, BearingModel, Params};
@@ -168,6 +168,8 @@ pub struct Simulation {
     pub(super) notes: Vec<String>,
     /// The measurement chain, with `measurement.cutoff` set.
     chain: Option<Chain>,
+    /// Where the rating reads its forces among the outputs.
+    rating_slots: RatingSlots,
 }
 
 /// The simulation's buffers for one evaluation: state, its derivative, the
@@ -361,6 +363,7 @@ impl Simulation {
             alpha,
             crossed: None,
             chain,
+            rating_slots: RatingSlots::new(model.system.planets.len()),
             model,
             solver,
         };
@@ -395,6 +398,8 @@ impl Simulation {
         let point = self.raw_outputs(t);
         if let Some(chain) = &self.chain {
             chain.read(&self.state, &mut self.values);
+            self.rating_slots
+                .refresh(&self.model.rating, &mut self.values);
         }
         point
     }

@@ -7,6 +7,7 @@ use super::variables::{
     choice_codes, variables, Role, Source, VarType, Variable, Variant, CHARACTERISTIC, RIGID_SET,
 };
 use crate::dynamics::run::{DecodeError, Decoder, Encoder, Run, SimulationError};
+use crate::gear::overload_message;
 use crate::params::{Kind, Params, Value, PARAMETERS};
 
 mod derivatives;
@@ -120,6 +121,9 @@ pub struct Instance {
     /// Whether a communication step too long for the measurement chain has
     /// been reported (once per instance, and again after fmi2Reset).
     warned_long_step: bool,
+    /// Whether the load was beyond the set's ISO 6336 rating at the last
+    /// step (its warning is given when it gets there).
+    overloaded: bool,
     /// First time derivatives of the inputs for the next communication step
     /// (fmi2SetRealInputDerivatives), if the master gave any: that step then
     /// extrapolates u + u' (t - t_k) instead of ramping from the previous
@@ -173,6 +177,7 @@ impl Instance {
             categories: [true, true, true, true, false],
             debug_logging: false,
             warned_long_step: false,
+            overloaded: false,
             input_rates: None,
             s: Snapshot {
                 phase: Phase::Instantiated,
@@ -346,6 +351,7 @@ impl Instance {
         .expect("a fresh instance of the same model");
         self.s = fresh.s;
         self.warned_long_step = false;
+        self.overloaded = false;
         self.input_rates = None;
         Status::Ok
     }
@@ -648,7 +654,9 @@ impl Instance {
         match run.advance(now + h - start, end, Some(STEP_BUDGET)) {
             Ok(()) => {
                 self.s.last_successful_time = now + h;
-                self.check_protected_step(h)
+                let rating = self.check_rating(now + h);
+                let step = self.check_protected_step(h);
+                rating.max(step)
             }
             Err(SimulationError::Budget { reached, budget }) => {
                 self.s.last_successful_time = start + reached;
@@ -670,6 +678,24 @@ impl Instance {
                 self.s.phase = Phase::StepFailed;
                 Status::Discard
             }
+        }
+    }
+
+    /// fmi2Warning when the load goes beyond the set's ISO 6336 rating at
+    /// time `t` (once each time it does, not at every step it stays there).
+    fn check_rating(&mut self, t: f64) -> Status {
+        let message = self
+            .s
+            .run
+            .as_ref()
+            .and_then(|r| overload_message(&r.rating()));
+        let was = std::mem::replace(&mut self.overloaded, message.is_some());
+        match message {
+            Some(m) if !was => {
+                self.log(Status::Warning, &format!("fmi2DoStep: at t = {t} s {m}"));
+                Status::Warning
+            }
+            _ => Status::Ok,
         }
     }
 

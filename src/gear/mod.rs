@@ -17,8 +17,9 @@ pub use mesh_stiffness::{
 };
 pub use quadrature::GaussLegendre;
 pub use rating::{
-    contact_factors, tangential_force, ContactFactors, ContactRating, RatingMaterial, RootRating,
-    ToothRootForm, REVERSED_BENDING, TEST_GEAR_STRESS_CORRECTION, UNLOADED_SAFETY,
+    contact_factors, overload_message, ContactFactors, ContactRating, RatingMaterial, RatingValues,
+    RootRating, SetRating, ToothRootForm, REVERSED_BENDING, TEST_GEAR_STRESS_CORRECTION,
+    UNLOADED_SAFETY,
 };
 pub use set::{GearSetError, GearSetStiffness};
 pub use tooth::{

@@ -14,7 +14,8 @@
 
 use std::f64::consts::PI;
 
-use super::geometry::{Gear, Mesh, MeshKind, RACK_TIP_ROUNDING};
+use super::geometry::{Gear, Mesh, MeshKind, PlanetaryGeometry, RACK_TIP_ROUNDING};
+use crate::params::Params;
 
 /// The stress correction factor of the reference test gear, Y_ST (ISO 6336-3).
 pub const TEST_GEAR_STRESS_CORRECTION: f64 = 2.0;
@@ -139,6 +140,141 @@ impl RootRating {
     pub fn safety(&self, stress: f64) -> f64 {
         safety(self.limit, stress)
     }
+}
+
+/// The ratings of a planetary set: both meshes' contact, the sun's and the
+/// planet's roots. The planet's teeth are bent both ways (the sun pushes one
+/// flank, the ring the other), so its permissible root stress carries
+/// [`REVERSED_BENDING`]. The ring's internal teeth are not rated here (ISO
+/// 6336-3 takes them as a rack of their own proportions; their roots are the
+/// thickest of the set).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SetRating {
+    pub sun_planet: ContactRating,
+    pub ring_planet: ContactRating,
+    pub sun_root: RootRating,
+    /// The planet's root in the sun mesh, then in the ring mesh.
+    pub planet_root: [RootRating; 2],
+    /// K_A.
+    pub application: f64,
+    /// cos α of the basic rack: a force F_bn along the line of action is
+    /// F_t = F_bn cos α on the reference circle (the same torque on the
+    /// reference radius as on the base radius).
+    reference_cos: f64,
+}
+
+/// The rating's values at one instant, in the order of
+/// [`SetRating::OUTPUTS`].
+pub type RatingValues = [f64; SetRating::OUTPUTS.len()];
+
+impl SetRating {
+    /// Name (after `rating.`), unit and description of each value of
+    /// [`SetRating::at`].
+    pub const OUTPUTS: [(&'static str, &'static str, &'static str); 8] = [
+        ("sun_planet.contact_stress", "Pa", "ISO 6336-2 contact stress sigma_H of the most loaded sun-planet mesh at its current force"),
+        ("sun_planet.contact_safety", "1", "ISO 6336-2 pitting safety factor S_H = sigma_H,lim / sigma_H of the sun-planet meshes (1e6 unloaded)"),
+        ("ring_planet.contact_stress", "Pa", "ISO 6336-2 contact stress sigma_H of the most loaded ring-planet mesh at its current force"),
+        ("ring_planet.contact_safety", "1", "ISO 6336-2 pitting safety factor S_H of the ring-planet meshes (1e6 unloaded)"),
+        ("sun.root_stress", "Pa", "ISO 6336-3 (Method B) tooth-root stress sigma_F of the sun at the most loaded sun-planet mesh's force"),
+        ("sun.root_safety", "1", "ISO 6336-3 bending safety factor S_F = sigma_F,lim Y_ST / sigma_F of the sun (1e6 unloaded)"),
+        ("planet.root_stress", "Pa", "ISO 6336-3 (Method B) tooth-root stress sigma_F of the planets, the larger of their sun and ring flanks'"),
+        ("planet.root_safety", "1", "ISO 6336-3 bending safety factor S_F = 0.7 sigma_F,lim Y_ST / sigma_F of the planets, bent both ways (1e6 unloaded)"),
+    ];
+
+    /// The rating of the set of `geometry` with the parameters' face width,
+    /// material and application factor.
+    pub fn from_params(p: &Params, geometry: &PlanetaryGeometry) -> SetRating {
+        let material = RatingMaterial {
+            youngs_modulus: p.gear_youngs_modulus,
+            poisson_ratio: p.gear_poisson_ratio,
+            contact_limit: p.gear_contact_limit,
+            root_limit: p.gear_root_limit,
+        };
+        SetRating::new(
+            &geometry.sun_planet,
+            &geometry.ring_planet,
+            p.gear_face_width,
+            &material,
+            p.rating_application_factor,
+        )
+    }
+
+    /// The rating of the set `sun_planet` and `ring_planet` belong to.
+    pub fn new(
+        sun_planet: &Mesh,
+        ring_planet: &Mesh,
+        face_width: f64,
+        material: &RatingMaterial,
+        application: f64,
+    ) -> SetRating {
+        let (sun, planet) = (&sun_planet.driver, &sun_planet.driven);
+        let root = |mesh: &Mesh, gear: &Gear, y_m: f64| {
+            RootRating::of(mesh, gear, face_width, material, y_m)
+        };
+        SetRating {
+            sun_planet: ContactRating::of(sun_planet, face_width, material),
+            ring_planet: ContactRating::of(ring_planet, face_width, material),
+            sun_root: root(sun_planet, sun, 1.0),
+            planet_root: [
+                root(sun_planet, planet, REVERSED_BENDING),
+                root(ring_planet, &ring_planet.driver, REVERSED_BENDING),
+            ],
+            application,
+            reference_cos: sun.rack.pressure_angle.cos(),
+        }
+    }
+
+    /// The ratings at the most loaded meshes' forces along their lines of
+    /// action \[N\] (either flank: the teeth are symmetric).
+    pub fn at(&self, sun_planet_force: f64, ring_planet_force: f64) -> RatingValues {
+        let k_a = self.application;
+        let ft_sp = sun_planet_force.abs() * self.reference_cos;
+        let ft_rp = ring_planet_force.abs() * self.reference_cos;
+        let (h_sp, h_rp) = (
+            self.sun_planet.stress(ft_sp, k_a),
+            self.ring_planet.stress(ft_rp, k_a),
+        );
+        let f_sun = self.sun_root.stress(ft_sp, k_a);
+        let planet = [
+            self.planet_root[0].stress(ft_sp, k_a),
+            self.planet_root[1].stress(ft_rp, k_a),
+        ];
+        let f_planet = planet[0].max(planet[1]);
+        [
+            h_sp,
+            self.sun_planet.safety(h_sp),
+            h_rp,
+            self.ring_planet.safety(h_rp),
+            f_sun,
+            self.sun_root.safety(f_sun),
+            f_planet,
+            self.planet_root[0].safety(f_planet),
+        ]
+    }
+}
+
+/// What a load beyond the set's rating gets said, naming ISO 6336 and each
+/// safety factor below 1 with its stress, or `None` within the rating.
+pub fn overload_message(values: &RatingValues) -> Option<String> {
+    let below: Vec<String> = SetRating::OUTPUTS
+        .chunks(2)
+        .zip(values.chunks(2))
+        .filter(|(_, v)| v[1] < 1.0)
+        .map(|(names, v)| {
+            format!(
+                "rating.{} = {:.3} (stress {:.0} MPa)",
+                names[1].0,
+                v[1],
+                v[0] / 1e6
+            )
+        })
+        .collect();
+    (!below.is_empty()).then(|| {
+        format!(
+            "the load exceeds the gear set's ISO 6336 load capacity (endurance safety factor below 1): {}; the model computes on, the teeth would fail",
+            below.join(", ")
+        )
+    })
 }
 
 fn safety(limit: f64, stress: f64) -> f64 {
@@ -289,13 +425,6 @@ fn outer_single_contact_radius(mesh: &Mesh, gear: &Gear) -> f64 {
     } else {
         gear.radius_at(mesh.driven_rho(mesh.rho_end - pb))
     }
-}
-
-/// The transverse tangential force on the reference circle, F_t = F_bn cos α
-/// \[N\], of a force `normal_force` along the line of action: the same torque
-/// on the reference radius as on the base radius.
-pub fn tangential_force(normal_force: f64, gear: &Gear) -> f64 {
-    normal_force * gear.rack.pressure_angle.cos()
 }
 
 #[cfg(test)]

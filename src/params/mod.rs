@@ -316,6 +316,12 @@ define_params! {
         "Poisson's ratio of the gear material";
     gear_density: f64 = 7850.0, "gear.density", "kg/m3", [100.0, 30000.0],
         "Density of the gear material";
+    gear_contact_limit: f64 = 1500e6, "gear.contact_limit", "Pa", [100e6, 3000e6],
+        "Contact (pitting) endurance limit sigma_H,lim of the gear material, ISO 6336-5 (default 1500 MPa: case-hardened steel, quality MQ)";
+    gear_root_limit: f64 = 430e6, "gear.root_limit", "Pa", [50e6, 1500e6],
+        "Nominal bending endurance limit sigma_F,lim of the gear material, ISO 6336-5 (default 430 MPa: case-hardened steel, quality MQ; sigma_FE = 2 sigma_F,lim)";
+    rating_application_factor: f64 = 1.0, "rating.application_factor", "1", [1.0, 4.0],
+        "Application factor K_A of the ISO 6336 rating: the driving and driven machines' overloads beyond the torque the model is given (1: uniform)";
     sun_bore_diameter: f64 = 30e-3, "sun.bore_diameter", "m", [0.0, 5.0],
         "Bore (shaft) diameter of the sun: the inner radius of its fillet foundation";
     planet_bore_diameter: f64 = 26e-3, "planet.bore_diameter", "m", [0.0, 5.0],

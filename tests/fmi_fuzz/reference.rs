@@ -200,6 +200,14 @@ pub fn step_statuses(m: &M, t: f64, h: f64) -> &'static [c_int] {
     if !(m.fixed_changed || h > protected_step()) {
         return statuses;
     }
+    with_warning(statuses)
+}
+
+/// `statuses` and fmi2Warning where a success is among them: a step that
+/// takes the set beyond its ISO 6336 rating warns of it (the mesh forces
+/// with their dynamics decide, which this model does not compute; the
+/// worker accepts that warning only with its message).
+pub fn with_warning(statuses: &'static [c_int]) -> &'static [c_int] {
     match statuses {
         [OK] => &[OK, WARNING],
         [OK, DISCARD] => &[OK, WARNING, DISCARD],

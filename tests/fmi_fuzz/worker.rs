@@ -1198,6 +1198,22 @@ impl Worker {
         }
     }
 
+    /// Whether the outputs hold an ISO 6336 safety factor below 1.
+    fn beyond_rating(&self) -> bool {
+        let safety = [
+            "rating.sun_planet.contact_safety",
+            "rating.ring_planet.contact_safety",
+            "rating.sun.root_safety",
+            "rating.planet.root_safety",
+        ];
+        safety.iter().any(|name| {
+            let (r, mut x) = (vr(name), f64::NAN);
+            // SAFETY: a live component, one value reference, one real.
+            let st = unsafe { api::fmi2GetReal(self.c, &r, 1, &mut x) };
+            st == OK && x < 1.0
+        })
+    }
+
     fn outputs_finite(&mut self, when: &str) -> R {
         let c = self.c;
         let mut out = vec![f64::NAN; self.outputs.len()];
@@ -1265,7 +1281,16 @@ impl Worker {
         if !self.m.allows(DO_STEP) {
             return self.check(&what, mark, st, REFUSED);
         }
-        self.check(&what, mark, st, step_statuses(&self.m, t, h))?;
+        let allowed = step_statuses(&self.m, t, h);
+        // A warning of the ISO 6336 rating comes with a safety factor below
+        // 1 among the outputs (and its message, with logging on).
+        let rating_warned = st == WARNING && self.beyond_rating();
+        let allowed = if rating_warned {
+            with_warning(allowed)
+        } else {
+            allowed
+        };
+        self.check(&what, mark, st, allowed)?;
         match st {
             OK | WARNING => {
                 STEPS_OK.fetch_add(1, Relaxed);

@@ -404,7 +404,9 @@ pub fn drive_into_discard(f: &Fmu) -> Divergence {
         assert_eq!(f.set_real(vr("input_torque"), torque), OK);
         assert_eq!(f.set_real(vr("input_speed"), speed), OK);
         let status = f.step(t, h);
-        if status != OK {
+        // fmi2Warning: the resonant torque goes beyond the ISO 6336 rating;
+        // the run goes on until the step fails.
+        if status != OK && status != WARNING {
             return Divergence {
                 status,
                 t,

@@ -13,7 +13,7 @@ use planetary_gearbox::dynamics::run::{characteristic_frequencies, Characteristi
 use planetary_gearbox::dynamics::{
     record, resolving_sample_rate, AntiAlias, DynamicModel, Recording, RunSpec,
 };
-use planetary_gearbox::gear::PlanetaryGeometry;
+use planetary_gearbox::gear::{overload_message, PlanetaryGeometry, RatingValues, SetRating};
 use planetary_gearbox::params::{CrackedGear, Params};
 use serde_json::{json, Value};
 
@@ -128,6 +128,10 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
     .map_err(err)?;
     let wall = start.elapsed().as_secs_f64();
     super::warn_all(&rec.notes);
+    let rating = Rating::of(&rec);
+    if let Some(warning) = rating.as_ref().and_then(Rating::warning) {
+        super::warn_all(&[warning]);
+    }
     if let Some(path) = a.csv {
         write_csv(path, &rec)?;
     }
@@ -146,6 +150,9 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
         "rhs_evaluations": rec.stats[2], "wall_time_s": wall,
         "real_time_factor": (a.settle + a.duration) / wall, "outputs": stats,
     });
+    if let Some(r) = &rating {
+        out["rating_smallest_safety"] = r.smallest_safety();
+    }
     if a.ramp_to_rpm.is_some() {
         out["order_spectrum"] = order_tracked(p, &rec)?;
     }
@@ -173,7 +180,60 @@ pub fn run_simulate(p: &Params, a: &SimulateArgs<'_>) -> super::CliResult {
             );
         }
     }
+    if let Some(r) = &rating {
+        let _ = writeln!(
+            s,
+            "  ISO 6336 rating, smallest safety factors: {}",
+            r.smallest_safety()
+        );
+    }
     Ok(s)
+}
+
+/// The record's ISO 6336 rating at its most loaded sample.
+struct Rating {
+    time: f64,
+    values: RatingValues,
+}
+
+impl Rating {
+    fn of(rec: &Recording) -> Option<Rating> {
+        let series: Vec<&[f64]> = SetRating::OUTPUTS
+            .iter()
+            .map(|(name, ..)| rec.series(&format!("rating.{name}")))
+            .collect::<Option<_>>()?;
+        let smallest = |i: usize| {
+            series
+                .iter()
+                .skip(1)
+                .step_by(2)
+                .fold(f64::INFINITY, |m, x| m.min(x[i]))
+        };
+        let worst = (0..rec.time.len()).min_by(|&a, &b| smallest(a).total_cmp(&smallest(b)))?;
+        Some(Rating {
+            time: rec.time[worst],
+            values: std::array::from_fn(|k| series[k][worst]),
+        })
+    }
+
+    /// The warning for a load beyond the rating, at its time.
+    fn warning(&self) -> Option<String> {
+        overload_message(&self.values).map(|m| format!("at t = {:.6} s {m}", self.time))
+    }
+
+    /// The safety factors at the most loaded sample, by name.
+    fn smallest_safety(&self) -> Value {
+        let pairs = SetRating::OUTPUTS
+            .iter()
+            .zip(&self.values)
+            .skip(1)
+            .step_by(2);
+        Value::Object(
+            pairs
+                .map(|((name, ..), x)| (format!("rating.{name}"), json!(x)))
+                .collect(),
+        )
+    }
 }
 
 /// Samples per revolution per mesh order in the order spectrum: twice the

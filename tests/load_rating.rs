@@ -1,0 +1,183 @@
+//! The ISO 6336 load rating as the FMU and the CLI give it: the stresses
+//! follow the mesh forces the outputs hold by Hertz's and the cantilever's
+//! laws (σ_H² and σ_F proportional to the force), the safety factors are the
+//! endurance limits over them, and a load beyond the rating is warned of,
+//! naming ISO 6336, once each time it gets there. The formulas themselves
+//! are checked against a DIN 3990 case in `gear::rating`'s unit tests.
+
+use std::sync::{Arc, Mutex};
+
+use planetary_gearbox::fmi::{guid, variables, Instance, Ports, Status, Variant};
+use planetary_gearbox::params::Params;
+
+const PLAIN: Variant = Variant {
+    planets: 3,
+    ports: Ports::Prescribed,
+};
+
+type Log = Arc<Mutex<Vec<(Status, String)>>>;
+
+fn instance(torque: f64) -> (Instance, Log) {
+    let log = Arc::new(Mutex::new(Vec::new()));
+    let sink = Arc::clone(&log);
+    let logger = Box::new(move |status: Status, _: &str, message: &str| {
+        sink.lock().unwrap().push((status, message.to_string()));
+    });
+    let mut inst = Instance::new("rating", &guid(PLAIN), PLAIN, logger).unwrap();
+    inst.setup_experiment(Some(1e-6), 0.0, None);
+    assert_eq!(inst.enter_initialization(), Status::Ok);
+    set(&mut inst, "input_torque", torque);
+    assert_eq!(
+        inst.exit_initialization(),
+        Status::Ok,
+        "{:?}",
+        log.lock().unwrap()
+    );
+    (inst, log)
+}
+
+fn vr(name: &str) -> u32 {
+    variables(PLAIN)
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+fn get(inst: &mut Instance, name: &str) -> f64 {
+    let mut out = [0.0];
+    assert_eq!(inst.get_real(&[vr(name)], &mut out), Status::Ok);
+    out[0]
+}
+
+fn set(inst: &mut Instance, name: &str, x: f64) {
+    assert_eq!(inst.set_real(&[vr(name)], &[x]), Status::Ok, "{name}");
+}
+
+/// The largest |force| of a mesh over the planets \[N\].
+fn largest(inst: &mut Instance, mesh: &str) -> f64 {
+    (1..=3)
+        .map(|k| get(inst, &format!("mesh.{mesh}[{k}].force")).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn stresses_follow_the_forces_and_safety_the_limits() {
+    let p = Params::default();
+    let mut per_force = Vec::new();
+    for torque in [30.0, 120.0] {
+        let (mut inst, _) = instance(torque);
+        for k in 0..5 {
+            assert_eq!(inst.do_step(k as f64 * 1e-4, 1e-4), Status::Ok);
+        }
+        let (sp, rp) = (
+            largest(&mut inst, "sun_planet"),
+            largest(&mut inst, "ring_planet"),
+        );
+        let h_sp = get(&mut inst, "rating.sun_planet.contact_stress");
+        let h_rp = get(&mut inst, "rating.ring_planet.contact_stress");
+        let f_sun = get(&mut inst, "rating.sun.root_stress");
+        let f_planet = get(&mut inst, "rating.planet.root_stress");
+        per_force.push([
+            h_sp * h_sp / sp,
+            h_rp * h_rp / rp,
+            f_sun / sp,
+            f_planet / sp.max(rp),
+        ]);
+        let limits = [
+            (
+                "rating.sun_planet.contact_safety",
+                p.gear_contact_limit / h_sp,
+            ),
+            (
+                "rating.ring_planet.contact_safety",
+                p.gear_contact_limit / h_rp,
+            ),
+            ("rating.sun.root_safety", 2.0 * p.gear_root_limit / f_sun),
+            (
+                "rating.planet.root_safety",
+                0.7 * 2.0 * p.gear_root_limit / f_planet,
+            ),
+        ];
+        for (name, expected) in limits {
+            let s = get(&mut inst, name);
+            println!("{torque} N·m: {name} = {s:.4}");
+            assert!(
+                (s / expected - 1.0).abs() < 1e-12,
+                "{name}: {s} against {expected}"
+            );
+        }
+    }
+    for (a, b) in per_force[0].iter().zip(&per_force[1]) {
+        assert!((a / b - 1.0).abs() < 1e-9, "{per_force:?}");
+    }
+}
+
+#[test]
+fn fmu_warns_of_a_load_beyond_the_rating_once_each_time() {
+    let (mut inst, log) = instance(3000.0);
+    let h = 1e-4;
+    assert_eq!(inst.do_step(0.0, h), Status::Warning);
+    assert_eq!(inst.do_step(h, h), Status::Ok, "once while it stays beyond");
+    {
+        let log = log.lock().unwrap();
+        let warnings: Vec<&String> = log
+            .iter()
+            .filter(|(s, _)| *s == Status::Warning)
+            .map(|(_, m)| m)
+            .collect();
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        let w = warnings[0];
+        assert!(
+            w.contains("ISO 6336") && w.contains("rating.planet.root_safety = "),
+            "{w}"
+        );
+    }
+    set(&mut inst, "input_torque", 30.0);
+    let mut t = 2.0 * h;
+    // Back within the rating once the filtered forces have come down.
+    for _ in 0..30 {
+        assert_eq!(inst.do_step(t, h), Status::Ok);
+        t += h;
+    }
+    assert!(get(&mut inst, "rating.sun_planet.contact_safety") > 1.0);
+    set(&mut inst, "input_torque", 3000.0);
+    let again: Vec<Status> = (0..10).map(|k| inst.do_step(t + k as f64 * h, h)).collect();
+    let warned = again.iter().filter(|s| **s == Status::Warning).count();
+    assert_eq!(warned, 1, "beyond again: {again:?}");
+}
+
+#[test]
+fn cli_warns_of_a_load_beyond_the_rating() {
+    let dir = std::env::temp_dir().join(format!("gearbox-rating-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (torque, warned) in [(3000.0, true), (30.0, false)] {
+        let config = dir.join(format!("t{torque}.toml"));
+        std::fs::write(&config, format!("operating.input_torque = {torque}\n")).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_gearbox"))
+            .args([
+                "simulate",
+                "--duration",
+                "0.002",
+                "--settle",
+                "0.002",
+                "--config",
+            ])
+            .arg(&config)
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(
+            stderr.contains("ISO 6336"),
+            warned,
+            "{torque} N·m: {stderr}"
+        );
+        assert!(
+            stdout.contains("ISO 6336 rating, smallest safety factors"),
+            "{stdout}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
