@@ -313,6 +313,24 @@ def test_declared_dependencies_hold(model):
     g.free()
 
 
+def test_load_beyond_the_iso_6336_rating_is_warned(model):
+    """3000 N·m at the input takes the default set beyond its ISO 6336 load
+    capacity: the first step that gets there returns fmi2Warning, with a
+    logged warning naming ISO 6336 and the safety factors below 1, which the
+    outputs hold; the model computes on (later steps fmi2OK)."""
+    g = Gearbox(model).init(values={"input_torque": 3000.0})
+    c = g.fmu.component
+    statuses = [g.fmu.fmi2DoStep(c, k * STEP, STEP, 1) for k in range(3)]
+    assert statuses == [1, 0, 0], statuses
+    warnings = [m for s, _, m in g.log if s == 1]
+    report("rating warning", message=warnings[0])
+    assert len(warnings) == 1 and "ISO 6336" in warnings[0] and "rating.planet.root_safety = " in warnings[0]
+    safety = g.get(["rating.sun_planet.contact_safety", "rating.planet.root_safety"])
+    assert np.all(safety < 1.0), safety
+    assert not g.errors()
+    g.free()
+
+
 def test_output_and_directional_derivatives(model):
     """maxOutputDerivativeOrder 1 and providesDirectionalDerivative, through
     the binary: fmi2GetRealOutputDerivatives at t against the central
