@@ -211,6 +211,55 @@ def test_sweep_table_contents(sweep):
 
 
 @needs_fmu
+def test_sweep_on_a_separately_started_scheduler_and_workers(sweep, tmp_path):
+    """As on a cluster: `dask scheduler` and two `dask worker` processes started on
+    their own, in a directory where this repository cannot be imported. The sweep
+    connects by address, ships its code (`Client.upload_file`), and its rows equal the
+    LocalCluster sweep's, value for value (the same FMU, the same cases)."""
+    import json
+    import subprocess
+    import time
+
+    from distributed import Client
+
+    dask = str(Path(sys.executable).with_name("dask"))
+    file = tmp_path / "scheduler.json"
+    quiet = dict(stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=tmp_path,
+                 env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+    procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", "0",
+                               "--no-dashboard", "--scheduler-file", str(file)], **quiet)]
+    try:
+        deadline = time.monotonic() + 60
+        while not file.exists():
+            assert time.monotonic() < deadline and procs[0].poll() is None, "the scheduler did not start"
+            time.sleep(0.1)
+        address = json.loads(file.read_text())["address"]
+        procs += [subprocess.Popen([dask, "worker", address, "--nthreads", "1", "--no-dashboard"], **quiet)
+                  for _ in range(2)]
+        with Client(address) as c:
+            c.wait_for_workers(2, timeout=60)
+        out_local, case_list, local = sweep
+        out = tmp_path / "results.csv"
+        summary = run.run_sweep(case_list, out, scheduler=address, fmu_path=FMU, progress=False)
+        print(f"\n[sweep on a separate scheduler] {summary['run']} cases in {summary['wall_s']:.1f} s: "
+              f"{summary['cases_per_min']:.1f} cases per minute (LocalCluster: {local['cases_per_min']:.1f})")
+        assert (summary["run"], summary["ok"], summary["error"]) == (8, 6, 2)
+        remote = {r["key"]: r for r in run.read_table(out)}
+        assert {r["worker"].rsplit(":", 1)[0] for r in remote.values()} == {"tcp://127.0.0.1"}
+        assert len({r["worker"] for r in remote.values()}) == 2  # both workers took cases
+        skip = {"worker", "finished_at", "wall_s", "pid"}  # where and when, not what
+        for row in run.read_table(out_local):
+            other = remote[row["key"]]
+            assert {k: v for k, v in row.items() if k not in skip} == \
+                {k: v for k, v in other.items() if k not in skip}, row["key"]
+    finally:
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            p.wait(timeout=30)
+
+
+@needs_fmu
 def test_failures_are_recorded_with_the_message(sweep):
     out, _, _ = sweep
     rows = {(r["group"], r["extra"].get("gear.module")): r for r in run.read_table(out)}
