@@ -6,43 +6,29 @@
 //! derivatives the FMU ramps from the last step's value and the speed lags
 //! by a h t/J.
 
-use std::sync::{Arc, Mutex};
+mod support {
+    pub mod instance;
+}
 
-use planetary_gearbox::fmi::{guid, variables, Instance, Ports, Status, Variant};
+use planetary_gearbox::fmi::{Instance, Ports, Status, Variant};
+use support::instance::{self as fmu, Log};
 
 const TORQUE: Variant = Variant {
     planets: 3,
     ports: Ports::Torque,
 };
 
-/// What the instance logged: status and message.
-type Log = Arc<Mutex<Vec<(Status, String)>>>;
-
 /// An instance of the torque ports with its log.
 fn instance() -> (Instance, Log) {
-    let log = Arc::new(Mutex::new(Vec::new()));
-    let sink = Arc::clone(&log);
-    let logger = Box::new(move |status: Status, _: &str, message: &str| {
-        sink.lock().unwrap().push((status, message.to_string()));
-    });
-    (
-        Instance::new("derivatives", &guid(TORQUE), TORQUE, logger).unwrap(),
-        log,
-    )
+    fmu::instance("derivatives", TORQUE)
 }
 
 fn vr(name: &str) -> u32 {
-    variables(TORQUE)
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
+    fmu::vr(TORQUE, name)
 }
 
 fn get(inst: &mut Instance, name: &str) -> f64 {
-    let mut out = [0.0];
-    assert_eq!(inst.get_real(&[vr(name)], &mut out), Status::Ok);
-    out[0]
+    fmu::get(inst, TORQUE, name)
 }
 
 /// The input speed after `steps` steps of `h` of the torque ramp
@@ -52,9 +38,7 @@ fn ramp(h: f64, steps: usize, with_derivatives: bool) -> (f64, f64, f64) {
     let (t0_torque, a, w0) = (10.0, 1000.0, 100.0);
     let (mut inst, log) = instance();
     inst.setup_experiment(Some(1e-6), 0.0, None);
-    let set = |inst: &mut Instance, name: &str, x: f64| {
-        assert_eq!(inst.set_real(&[vr(name)], &[x]), Status::Ok, "{name}");
-    };
+    let set = |inst: &mut Instance, name: &str, x: f64| fmu::set(inst, TORQUE, name, x);
     set(&mut inst, "input_shaft.inertia", 0.01);
     set(&mut inst, "operating.input_speed", w0);
     set(&mut inst, "measurement.cutoff", 0.0);
@@ -101,8 +85,7 @@ fn input_derivatives_name_what_they_cannot_take() {
     let (mut inst, log) = instance();
     inst.setup_experiment(None, 0.0, None);
     assert_eq!(inst.enter_initialization(), Status::Ok);
-    let message =
-        |log: &Arc<Mutex<Vec<(Status, String)>>>| log.lock().unwrap().last().cloned().unwrap().1;
+    let message = |log: &Log| log.lock().unwrap().last().cloned().unwrap().1;
     // A second derivative is not used: the extrapolation is linear.
     let status = inst.set_real_input_derivatives(&[vr("input_torque")], &[2], &[5.0]);
     assert_eq!(status, Status::Warning);

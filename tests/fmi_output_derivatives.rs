@@ -9,36 +9,23 @@
 //!   the input torque and to z_r/z_s of it), and 0 after it, where setting
 //!   an input leaves the outputs as they are until the next step.
 
-use std::sync::{Arc, Mutex};
+mod support {
+    pub mod instance;
+}
 
-use planetary_gearbox::fmi::{guid, variables, Instance, Ports, Status, Variant};
-
-/// What the instance logged: status and message.
-type Log = Arc<Mutex<Vec<(Status, String)>>>;
+use planetary_gearbox::fmi::{variables, Instance, Ports, Status, Variant};
+use support::instance::{self as fmu, Log};
 
 fn variant(ports: Ports) -> Variant {
     Variant { planets: 3, ports }
 }
 
 fn instance(ports: Ports) -> (Instance, Log) {
-    let log = Arc::new(Mutex::new(Vec::new()));
-    let sink = Arc::clone(&log);
-    let logger = Box::new(move |status: Status, _: &str, message: &str| {
-        sink.lock().unwrap().push((status, message.to_string()));
-    });
-    let v = variant(ports);
-    (
-        Instance::new("derivatives", &guid(v), v, logger).unwrap(),
-        log,
-    )
+    fmu::instance("derivatives", variant(ports))
 }
 
 fn vr(ports: Ports, name: &str) -> u32 {
-    variables(variant(ports))
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
+    fmu::vr(variant(ports), name)
 }
 
 fn get(inst: &mut Instance, ports: Ports, names: &[&str]) -> Vec<f64> {
@@ -57,11 +44,7 @@ fn rates(inst: &mut Instance, ports: Ports, names: &[&str]) -> Vec<f64> {
 }
 
 fn set(inst: &mut Instance, ports: Ports, name: &str, x: f64) {
-    assert_eq!(
-        inst.set_real(&[vr(ports, name)], &[x]),
-        Status::Ok,
-        "{name}"
-    );
+    fmu::set(inst, variant(ports), name, x)
 }
 
 /// An instance at the paper's point (30 N·m, 1000 rpm), the torque ports'

@@ -5,25 +5,22 @@
 //! naming ISO 6336, once each time it gets there. The formulas themselves
 //! are checked against a DIN 3990 case in `gear::rating`'s unit tests.
 
-use std::sync::{Arc, Mutex};
+mod support {
+    pub mod instance;
+}
 
-use planetary_gearbox::fmi::{guid, variables, Instance, Ports, Status, Variant};
+use planetary_gearbox::fmi::{Instance, Ports, Status, Variant};
 use planetary_gearbox::params::Params;
+use support::instance::{self as fmu, Log};
 
 const PLAIN: Variant = Variant {
     planets: 3,
     ports: Ports::Prescribed,
 };
 
-type Log = Arc<Mutex<Vec<(Status, String)>>>;
-
+/// The original ports started at `torque` \[N·m\], with the log.
 fn instance(torque: f64) -> (Instance, Log) {
-    let log = Arc::new(Mutex::new(Vec::new()));
-    let sink = Arc::clone(&log);
-    let logger = Box::new(move |status: Status, _: &str, message: &str| {
-        sink.lock().unwrap().push((status, message.to_string()));
-    });
-    let mut inst = Instance::new("rating", &guid(PLAIN), PLAIN, logger).unwrap();
+    let (mut inst, log) = fmu::instance("rating", PLAIN);
     inst.setup_experiment(Some(1e-6), 0.0, None);
     assert_eq!(inst.enter_initialization(), Status::Ok);
     set(&mut inst, "input_torque", torque);
@@ -36,22 +33,12 @@ fn instance(torque: f64) -> (Instance, Log) {
     (inst, log)
 }
 
-fn vr(name: &str) -> u32 {
-    variables(PLAIN)
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
-
 fn get(inst: &mut Instance, name: &str) -> f64 {
-    let mut out = [0.0];
-    assert_eq!(inst.get_real(&[vr(name)], &mut out), Status::Ok);
-    out[0]
+    fmu::get(inst, PLAIN, name)
 }
 
 fn set(inst: &mut Instance, name: &str, x: f64) {
-    assert_eq!(inst.set_real(&[vr(name)], &[x]), Status::Ok, "{name}");
+    fmu::set(inst, PLAIN, name, x)
 }
 
 /// The largest |force| of a mesh over the planets \[N\].
