@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 
 use super::kinematics::Kinematics;
 use super::model::DynamicModel;
-use super::probe::{PlanetMeshes, Probe};
+use super::probe::Probe;
 use crate::gear::SetRating;
 use crate::system::{planet_offset, Central};
 
@@ -261,7 +261,7 @@ pub fn output_specs(planets: usize) -> Vec<OutputSpec> {
 /// Where the ISO 6336 rating reads the mesh forces among the outputs and
 /// writes its values: the rating follows the forces as the outputs give
 /// them, through the measurement chain when it is on (band-limited forces,
-/// band-limited stresses), so it is refreshed after the chain.
+/// band-limited stresses), so it is computed once they are read.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct RatingSlots {
     sun_planet: Vec<usize>,
@@ -340,7 +340,9 @@ pub struct OutputInputs<'a> {
     pub sensor: (f64, f64),
 }
 
-/// Fills `out` in the order of [`output_specs`].
+/// Fills `out` in the order of [`output_specs`], the ISO 6336 rating's
+/// slots with 0: a simulation rates the mesh forces once it has read them
+/// (through the measurement chain when it is on).
 pub fn evaluate_outputs(x: &OutputInputs<'_>, out: &mut Vec<f64>) {
     out.clear();
     let sys = &x.model.system;
@@ -441,14 +443,10 @@ pub fn evaluate_outputs(x: &OutputInputs<'_>, out: &mut Vec<f64>) {
         pr.dissipation + shaft_loss,
         kinetic + pr.potential_energy + shaft_energy,
     ]);
-    let most = |force: fn(&PlanetMeshes) -> f64| {
-        pr.meshes.iter().fold(0.0f64, |m, n| m.max(force(n).abs()))
-    };
-    out.extend(
-        x.model
-            .rating
-            .at(most(|n| n.sun_planet.force), most(|n| n.ring_planet.force)),
-    );
+    // The rating's slots: filled from the forces as read, after the
+    // measurement chain ([`RatingSlots::refresh`]), not in the equations'
+    // evaluations, which do not use it.
+    out.extend([0.0; SetRating::OUTPUTS.len()]);
 }
 
 /// Radial housing acceleration at the sensor: the ring's own acceleration

@@ -398,9 +398,9 @@ impl Simulation {
         let point = self.raw_outputs(t);
         if let Some(chain) = &self.chain {
             chain.read(&self.state, &mut self.values);
-            self.rating_slots
-                .refresh(&self.model.rating, &mut self.values);
         }
+        self.rating_slots
+            .refresh(&self.model.rating, &mut self.values);
         point
     }
 
