@@ -25,8 +25,8 @@ pub const TEST_GEAR_STRESS_CORRECTION: f64 = 2.0;
 /// 0.7 of the one-way endurance).
 pub const REVERSED_BENDING: f64 = 0.7;
 
-/// A safety factor where a tooth carries nothing: the ratio has no finite
-/// value there, the output this.
+/// The safety factor given for a tooth that carries nothing, where the
+/// ratio of limit to stress has no finite value.
 pub const UNLOADED_SAFETY: f64 = 1e6;
 
 /// The gears' material for the rating.
