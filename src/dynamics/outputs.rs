@@ -290,11 +290,16 @@ impl RatingSlots {
         }
     }
 
+    /// Where the rating's values stand among the outputs.
+    pub(super) fn range(&self) -> std::ops::Range<usize> {
+        self.first..self.first + SetRating::OUTPUTS.len()
+    }
+
     /// Rewrites the rating in `values` from the mesh forces there.
     pub(super) fn refresh(&self, rating: &SetRating, values: &mut [f64]) {
         let most = |slots: &[usize]| slots.iter().fold(0.0f64, |m, &i| m.max(values[i].abs()));
         let rated = rating.at(most(&self.sun_planet), most(&self.ring_planet));
-        values[self.first..self.first + rated.len()].copy_from_slice(&rated);
+        values[self.range()].copy_from_slice(&rated);
     }
 }
 

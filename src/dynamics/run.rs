@@ -149,13 +149,10 @@ impl Run {
         rates
     }
 
-    /// The ISO 6336 rating among [`Run::outputs`] (the last of
-    /// [`output_specs`]).
+    /// The ISO 6336 rating among [`Run::outputs`].
     pub fn rating(&self) -> RatingValues {
-        let end = self.outputs.len() - RUNNING_INDICATORS;
         let mut values = RatingValues::default();
-        let n = values.len();
-        values.copy_from_slice(&self.outputs[end - n..end]);
+        values.copy_from_slice(&self.outputs[self.sim.rating_range()]);
         values
     }
 

@@ -445,6 +445,11 @@ impl Simulation {
         self.solver.invalidate();
     }
 
+    /// Where the ISO 6336 rating stands among the outputs.
+    pub(super) fn rating_range(&self) -> std::ops::Range<usize> {
+        self.rating_slots.range()
+    }
+
     /// Sets the sensor position and window (tunable: they only shape outputs).
     pub fn set_sensor(&mut self, angle: f64, window: f64) {
         self.sensor = (angle, window);
