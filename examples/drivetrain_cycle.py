@@ -325,7 +325,7 @@ def main():
     axes[0].plot(np.linspace(0, 1, 1001), [reference(t) / RPM for t in np.linspace(0, 1, 1001)], "k--", lw=0.8,
                  label="speed command")
     axes[0].set_ylabel("input speed [rpm]")
-    axes[0].legend(fontsize=7, loc="upper right")
+    axes[0].legend(fontsize=7, loc="lower center")
     axes[1].set_ylabel("input - i x output speed\n[% of the input speed]")
     axes[1].set_ylim(-2, 2)
     for lo, hi in HOLDS:
