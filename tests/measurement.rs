@@ -53,7 +53,7 @@ fn integrated_response(filter: &AntiAlias, f: f64, read: impl Fn(&[f64]) -> f64)
     for i in 0..samples {
         let t = settle + span * i as f64 / samples as f64;
         while solver.t < t {
-            solver.step(&mut f_rhs, t, false).unwrap();
+            solver.step(&mut f_rhs, t, false, t).unwrap();
         }
         solver.interpolate(t, &mut state);
         let y = read(&state);

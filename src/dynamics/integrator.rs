@@ -117,6 +117,9 @@ pub struct Dopri5 {
     /// Dense-output polynomial of the last step, and its \[t0, t1\].
     dense: Vec<[f64; 5]>,
     pub last_step: (f64, f64),
+    /// Whether `dense` is the last step's: it is built only for a step that
+    /// holds an instant to be sampled (see [`Dopri5::step`]).
+    dense_built: bool,
     /// Steps taken and rejected, right-hand-side evaluations.
     pub stats: [u64; 3],
 }
@@ -144,6 +147,7 @@ impl Dopri5 {
             sum: vec![0.0; n],
             dense: vec![[0.0; 5]; n],
             last_step: (t, t),
+            dense_built: false,
             stats: [0; 3],
         }
     }
@@ -161,11 +165,19 @@ impl Dopri5 {
 
     /// Advances one accepted step, not beyond `t_stop`; `t_stop` is a jump of
     /// the right-hand side when `jump` is true. Returns the new time.
+    ///
+    /// The step's dense output is built only if the step reaches
+    /// `sample_from`, the next instant [`Dopri5::interpolate`] will be asked
+    /// for (f64::NEG_INFINITY: always): between two samples a master reads
+    /// at its communication points lie some ten steps, and building the
+    /// polynomial of every state, the measurement chain's filters' too,
+    /// costs more than a tenth of an evaluation per step.
     pub fn step(
         &mut self,
         f: &mut impl FnMut(f64, &[f64], &mut [f64]),
         t_stop: f64,
         jump: bool,
+        sample_from: f64,
     ) -> Result<f64, IntegrationError> {
         if !self.k1_valid {
             let t = if self.after_jump {
@@ -222,9 +234,13 @@ impl Dopri5 {
                 });
             }
             if err <= 1.0 {
-                self.build_dense(h);
+                let t_new = if reaching { t_stop } else { self.t + h };
+                self.dense_built = t_new >= sample_from;
+                if self.dense_built {
+                    self.build_dense(h);
+                }
                 self.last_step = (self.t, self.t + h);
-                self.t = if reaching { t_stop } else { self.t + h };
+                self.t = t_new;
                 std::mem::swap(&mut self.y, &mut self.ynew);
                 // PI step-size control (Gustafsson; the DOPRI5 constants of
                 // Hairer & Wanner): damps the accept/reject oscillation at the
@@ -292,9 +308,16 @@ impl Dopri5 {
         }
     }
 
-    /// The state at `t` inside the last step (dense output).
+    /// The state at `t` inside the last step (dense output). A step built
+    /// without its dense output (one that ended before the `sample_from`
+    /// it was taken with) gives its end state, the only one it knows.
     pub fn interpolate(&self, t: f64, out: &mut [f64]) {
         let (t0, t1) = self.last_step;
+        if !self.dense_built {
+            debug_assert!(t >= t1, "dense output of a step without one, at t = {t}");
+            out.copy_from_slice(&self.y);
+            return;
+        }
         let s = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
         let s1 = 1.0 - s;
         for (o, r) in out.iter_mut().zip(&self.dense) {
@@ -339,6 +362,7 @@ impl Dopri5 {
         e.f64s(&dense);
         e.f64(self.last_step.0);
         e.f64(self.last_step.1);
+        e.bool(self.dense_built);
         for s in self.stats {
             e.u64(s);
         }
@@ -371,6 +395,7 @@ impl Dopri5 {
             slot.copy_from_slice(chunk);
         }
         self.last_step = (d.f64()?, d.f64()?);
+        self.dense_built = d.bool()?;
         for s in self.stats.iter_mut() {
             *s = d.u64()?;
         }
@@ -418,7 +443,7 @@ mod tests {
         let mut f = oscillator(w);
         let mut worst_dense: f64 = 0.0;
         while s.t < 0.1 {
-            s.step(&mut f, 0.1, false).unwrap();
+            s.step(&mut f, 0.1, false, f64::NEG_INFINITY).unwrap();
             let (t0, t1) = s.last_step;
             let mut y = [0.0; 2];
             for k in 1..4 {
@@ -432,16 +457,46 @@ mod tests {
         assert!(worst_dense < 1e-7, "dense output error {worst_dense}");
     }
 
+    /// Building the dense output only for the steps that hold a sample
+    /// changes nothing else: the same steps, the same samples to the bit,
+    /// against building it for every step.
+    #[test]
+    fn samples_are_the_same_with_the_dense_output_built_only_where_they_fall() {
+        let w = 2.0 * std::f64::consts::PI * 50.0;
+        let samples: Vec<f64> = (1..=40).map(|i| 0.0025 * f64::from(i)).collect();
+        let run = |lazy: bool| {
+            let mut s = Dopri5::new(0.0, vec![1.0, 0.0], 1e-9, vec![1e-12, 1e-9], 1e-4);
+            let mut f = oscillator(w);
+            let mut out = Vec::new();
+            for &ts in &samples {
+                while s.t < ts {
+                    let from = if lazy { ts } else { f64::NEG_INFINITY };
+                    s.step(&mut f, 0.1, false, from).unwrap();
+                }
+                let mut y = [0.0; 2];
+                s.interpolate(ts, &mut y);
+                out.push(y);
+            }
+            (out, s.stats)
+        };
+        let (eager, lazy) = (run(false), run(true));
+        assert_eq!(eager.0, lazy.0);
+        assert_eq!(eager.1, lazy.1);
+        // Several steps per sample, so most steps built none.
+        assert!(eager.1[0] > 4 * samples.len() as u64, "{:?}", eager.1);
+        assert!((lazy.0[39][0] - (w * 0.1).cos()).abs() < 1e-7);
+    }
+
     #[test]
     fn stepping_onto_a_jump_keeps_the_solution_exact() {
         // y' = 1 before t = 0.3, 3 after: y(1) = 0.3 + 2.1 = 2.4.
         let mut f = |t: f64, _y: &[f64], d: &mut [f64]| d[0] = if t < 0.3 { 1.0 } else { 3.0 };
         let mut s = Dopri5::new(0.0, vec![0.0], 1e-8, vec![1e-10], 0.05);
         while s.t < 0.3 {
-            s.step(&mut f, 0.3, true).unwrap();
+            s.step(&mut f, 0.3, true, f64::NEG_INFINITY).unwrap();
         }
         while s.t < 1.0 {
-            s.step(&mut f, 1.0, false).unwrap();
+            s.step(&mut f, 1.0, false, f64::NEG_INFINITY).unwrap();
         }
         assert!((s.y[0] - 2.4).abs() < 1e-10, "{}", s.y[0]);
     }

@@ -686,7 +686,12 @@ impl Simulation {
             let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
                 alpha = rhs.eval_measured(t, y, dy, probe, values).kin.acceleration;
             };
-            self.solver.step(&mut f, stop, event.is_some())?;
+            let sample_from = sample_times
+                .get(next_sample)
+                .copied()
+                .unwrap_or(f64::INFINITY);
+            self.solver
+                .step(&mut f, stop, event.is_some(), sample_from)?;
             self.alpha = alpha;
             if free && event.is_some() && self.solver.t == stop {
                 self.crossed = event;
