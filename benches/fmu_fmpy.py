@@ -23,7 +23,7 @@ def main():
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
                     instanceName="bench")
     fmu.instantiate()
-    fmu.setupExperiment(tolerance=1e-6, startTime=0.0)
+    fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     h = 1e-4

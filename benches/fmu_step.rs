@@ -34,7 +34,7 @@ fn fmu_run(duration: f64) -> f64 {
         .map(|v| v.value_reference)
         .collect();
     let mut values = vec![0.0; outputs.len()];
-    inst.setup_experiment(Some(1e-6), 0.0, None);
+    inst.setup_experiment(None, 0.0, None);
     inst.enter_initialization();
     inst.exit_initialization();
     let steps = (duration / STEP).round() as usize;

@@ -392,6 +392,20 @@ impl Chain {
         }
     }
 
+    /// The filtered value of output `i` at the state `y`, as [`Chain::read`]
+    /// gives it, if the chain filters it (`None` for an output read as it is).
+    pub(super) fn read_one(&self, y: &[f64], i: usize) -> Option<f64> {
+        if let Some(k) = self.signals.iter().position(|s| s.output == i) {
+            return Some(AntiAlias::output(&y[self.span(k)]));
+        }
+        let &(_, k, order) = self.derivatives.iter().find(|d| d.0 == i)?;
+        Some(
+            self.signals[k]
+                .filter
+                .output_derivative(&y[self.span(k)], order),
+        )
+    }
+
     /// Every filter in the steady state of its output's value and rate in
     /// `outputs` (a signal without a rate output: at rest at its value).
     pub(super) fn start(&self, outputs: &[f64], y: &mut [f64]) {

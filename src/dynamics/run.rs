@@ -22,7 +22,7 @@
 //! ```
 
 use super::measurement::AntiAlias;
-use super::simulation::Simulation;
+use super::simulation::{Reading, Simulation};
 use crate::analysis::RevolutionIndicators;
 use crate::gear::{PlanetaryGeometry, RatingValues};
 use crate::params::{Params, Value};
@@ -191,22 +191,29 @@ impl Run {
             times.push(next);
             next += 1.0 / rate;
         }
-        times.push(t_end);
         let zs_over_zr = self.sim.carrier_angle(1.0);
         let (sensor, outputs) = (self.sensor, &mut self.outputs);
         let (ind, last_sample) = (&mut self.indicators, &mut self.last_sample);
-        let result = self
-            .sim
-            .advance_inputs(t_end, inputs, &times, budget, |smp| {
-                if smp.time < t_end {
-                    ind.push(smp.kinematics.angle * zs_over_zr, smp.outputs[sensor]);
-                    *last_sample = smp.time;
-                } else {
-                    outputs.clear();
-                    outputs.extend_from_slice(smp.outputs);
-                    outputs.extend(ind.last);
-                }
-            });
+        let result = self.sim.advance_reading(
+            t_end,
+            inputs,
+            Reading {
+                times: &times,
+                output: sensor,
+            },
+            budget,
+            |time, angle, value| {
+                ind.push(angle * zs_over_zr, value);
+                *last_sample = time;
+            },
+            |smp| {
+                outputs.clear();
+                outputs.extend_from_slice(smp.outputs);
+            },
+        );
+        if result.is_ok() {
+            self.outputs.extend(self.indicators.last);
+        }
         if let Err(SimulationError::Budget { .. }) = result {
             self.outputs = self.sim.current_outputs();
             self.outputs.extend(self.indicators.last);

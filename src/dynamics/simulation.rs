@@ -216,6 +216,13 @@ struct Scratch<'a> {
     values: &'a mut Vec<f64>,
 }
 
+/// What [`Simulation::advance_reading`] reads between whole samples: the
+/// output `output` at each of `times` \[s\].
+pub(super) struct Reading<'a> {
+    pub(super) times: &'a [f64],
+    pub(super) output: usize,
+}
+
 /// One sampled instant: the state and the output values in the order of
 /// [`super::outputs::output_specs`].
 pub struct Sample<'a> {
@@ -623,6 +630,81 @@ impl Simulation {
         budget: Option<u64>,
         mut sample: impl FnMut(&Sample<'_>),
     ) -> Result<(), SimulationError> {
+        self.advance_delivering(t_end, inputs, sample_times, budget, |sim, t| {
+            sim.emit_current(t, &mut sample)
+        })
+    }
+
+    /// [`Simulation::advance_inputs`] for a reader of one output between
+    /// whole samples: at each of `reading.times` (before `t_end`) `read`
+    /// gets the time, the sun's angle relative to the carrier \[rad\] and
+    /// the value of output `reading.output`, and at `t_end` `sample` gets the
+    /// whole sample. An output the measurement chain filters is read from its
+    /// filter's state alone, with no evaluation of the equations of motion:
+    /// what a running analysis of the housing sensor at the resolving rate
+    /// costs (some six times the steps' rate of samples at 57 kHz would
+    /// otherwise cost an evaluation each).
+    pub(super) fn advance_reading(
+        &mut self,
+        t_end: f64,
+        inputs: [f64; 2],
+        reading: Reading<'_>,
+        budget: Option<u64>,
+        mut read: impl FnMut(f64, f64, f64),
+        mut sample: impl FnMut(&Sample<'_>),
+    ) -> Result<(), SimulationError> {
+        let output = reading.output;
+        let mut times: Vec<f64> = reading
+            .times
+            .iter()
+            .copied()
+            .filter(|&t| t < t_end)
+            .collect();
+        times.push(t_end);
+        self.advance_delivering(t_end, inputs, &times, budget, |sim, t| {
+            if t < t_end {
+                let (angle, value) = sim.read_current(t, output);
+                read(t, angle, value);
+            } else {
+                sim.emit_current(t, &mut sample);
+            }
+        })
+    }
+
+    /// The sun's angle relative to the carrier and output `output` of the
+    /// state in `self.state` at time `t`: from the output's filter if it has
+    /// one, else from the whole outputs.
+    fn read_current(&mut self, t: f64, output: usize) -> (f64, f64) {
+        let filtered = self
+            .chain
+            .as_ref()
+            .and_then(|chain| chain.read_one(&self.state, output));
+        match filtered {
+            Some(value) => {
+                let angle = if self.drive == Drive::Prescribed {
+                    self.path(t).at(t).angle
+                } else {
+                    self.state[2 * self.model.dofs()]
+                };
+                (angle, value)
+            }
+            None => {
+                let point = self.fill_outputs(t);
+                (point.kin.angle, self.values[output])
+            }
+        }
+    }
+
+    /// The advance itself: `deliver` is called at each of `sample_times`
+    /// with the state at that time in `self.state`.
+    fn advance_delivering(
+        &mut self,
+        t_end: f64,
+        inputs: [f64; 2],
+        sample_times: &[f64],
+        budget: Option<u64>,
+        mut deliver: impl FnMut(&mut Simulation, f64),
+    ) -> Result<(), SimulationError> {
         check_inputs(self.drive, inputs)?;
         let t0 = self.solver.t;
         if t_end - t0 <= 1e-14 * t0.abs().max(1.0) {
@@ -630,7 +712,7 @@ impl Simulation {
             self.solver.t = t_end.max(t0);
             for &ts in sample_times {
                 self.state.copy_from_slice(&self.solver.y);
-                self.emit_current(ts, &mut sample);
+                deliver(self, ts);
             }
             return Ok(());
         }
@@ -699,7 +781,9 @@ impl Simulation {
             self.check_divergence()?;
             let (_, t1) = self.solver.last_step;
             while next_sample < sample_times.len() && sample_times[next_sample] <= t1 {
-                self.emit(sample_times[next_sample], &mut sample);
+                let ts = sample_times[next_sample];
+                self.solver.interpolate(ts, &mut self.state);
+                deliver(self, ts);
                 next_sample += 1;
             }
         }
@@ -828,11 +912,6 @@ impl Simulation {
             )),
             None => turn,
         }
-    }
-
-    fn emit(&mut self, t: f64, sample: &mut impl FnMut(&Sample<'_>)) {
-        self.solver.interpolate(t, &mut self.state);
-        self.emit_current(t, sample);
     }
 
     /// Samples the state already in `self.state` at time `t`.
