@@ -99,7 +99,9 @@ impl SupportState {
     /// Radial stiffness along the force, or the mean of xx and yy without one \[N/m\].
     pub fn radial_stiffness(&self) -> f64 {
         let [fx, fy] = self.force;
-        let norm = fx.hypot(fy);
+        // Not `hypot`: a bearing force cannot overflow its square, and libm's
+        // hypot was 2 % of a run's time (this is probed at every stage).
+        let norm = (fx * fx + fy * fy).sqrt();
         let k = self.stiffness;
         if norm == 0.0 {
             return 0.5 * (k[0] + k[3]);
