@@ -35,7 +35,10 @@ fn butterworth(fc: f64, f: f64) -> (f64, f64) {
 /// away.
 fn integrated_response(filter: &AntiAlias, f: f64, read: impl Fn(&[f64]) -> f64) -> (f64, f64) {
     let w = 2.0 * PI * f;
-    let mut f_rhs = |t: f64, y: &[f64], dy: &mut [f64]| filter.derivative((w * t).sin(), y, dy);
+    let mut f_rhs = |t: f64, y: &[f64], dy: &mut [f64]| {
+        let (z, dz) = (y.as_chunks().0, dy.as_chunks_mut().0);
+        filter.derivative((w * t).sin(), &z[0], &mut dz[0]);
+    };
     let period = 1.0 / f;
     let settle = (40.0 / filter.cutoff_hz()).max(10.0 * period);
     let h_max = period.min(1.0 / filter.cutoff_hz()) / 20.0;

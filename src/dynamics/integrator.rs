@@ -213,10 +213,8 @@ impl Dopri5 {
                 });
             }
             for s in 1..7 {
-                weighted_sum(&A[s][..s], &self.k, &mut self.sum);
-                for ((yt, y), acc) in self.ytmp.iter_mut().zip(&self.y).zip(&self.sum) {
-                    *yt = y + h * acc;
-                }
+                let y = &self.y[..];
+                weighted_sum(&A[s][..s], &self.k, &mut self.ytmp, |i, acc| y[i] + h * acc);
                 let mut ts = self.t + C[s] * h;
                 if reaching && jump && C[s] == 1.0 {
                     ts -= ONE_SIDED;
@@ -272,7 +270,7 @@ impl Dopri5 {
     }
 
     fn error_norm(&mut self, h: f64) -> f64 {
-        weighted_sum(&E, &self.k, &mut self.sum);
+        weighted_sum(&E, &self.k, &mut self.sum, |_, acc| acc);
         let n = self.y.len();
         self.group_error(h, 0..self.group)
             .max(self.group_error(h, self.group..n))
@@ -299,7 +297,7 @@ impl Dopri5 {
     }
 
     fn build_dense(&mut self, h: f64) {
-        weighted_sum(&D, &self.k, &mut self.sum);
+        weighted_sum(&D, &self.k, &mut self.sum, |_, acc| acc);
         for (i, dense) in self.dense.iter_mut().enumerate() {
             let y0 = self.y[i];
             let dy = self.ynew[i] - y0;
@@ -326,17 +324,39 @@ impl Dopri5 {
     }
 }
 
-/// `out[i]` = Σ_j c_j k_j\[i\] over the coefficients `c` (at least one),
-/// summed in the order of j: one contiguous pass per stage, which the
-/// compiler vectorises.
-fn weighted_sum(c: &[f64], k: &[Vec<f64>; 7], out: &mut [f64]) {
-    for (o, x) in out.iter_mut().zip(&k[0]) {
-        *o = c[0] * x;
+/// `out[i]` = `finish(i, Σ_j c_j k_j[i])` over the coefficients `c` (one to
+/// seven), summed in the order of j. One pass over the components with the
+/// stages' sum held in a register: the sum is the same, bit for bit, as a
+/// pass per stage, at a third of the loads and stores.
+fn weighted_sum(c: &[f64], k: &[Vec<f64>; 7], out: &mut [f64], finish: impl Fn(usize, f64) -> f64) {
+    match c.len() {
+        1 => combine::<1>(c, k, out, finish),
+        2 => combine::<2>(c, k, out, finish),
+        3 => combine::<3>(c, k, out, finish),
+        4 => combine::<4>(c, k, out, finish),
+        5 => combine::<5>(c, k, out, finish),
+        6 => combine::<6>(c, k, out, finish),
+        _ => combine::<7>(c, k, out, finish),
     }
-    for (cj, kj) in c.iter().zip(k).skip(1) {
-        for (o, x) in out.iter_mut().zip(kj) {
-            *o += cj * x;
+}
+
+/// [`weighted_sum`] over the first `N` stages, `N` known to the compiler so
+/// that it unrolls the stages and vectorises over the components.
+fn combine<const N: usize>(
+    c: &[f64],
+    k: &[Vec<f64>; 7],
+    out: &mut [f64],
+    finish: impl Fn(usize, f64) -> f64,
+) {
+    let n = out.len();
+    let c: [f64; N] = std::array::from_fn(|j| c[j]);
+    let k: [&[f64]; N] = std::array::from_fn(|j| &k[j][..n]);
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut acc = c[0] * k[0][i];
+        for j in 1..N {
+            acc += c[j] * k[j][i];
         }
+        *o = finish(i, acc);
     }
 }
 

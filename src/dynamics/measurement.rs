@@ -142,12 +142,11 @@ impl AntiAlias {
 
     /// dz/dt of one signal's states `z` (per section: output and its rate) for
     /// the input `u`.
-    pub fn derivative(&self, u: f64, z: &[f64], dz: &mut [f64]) {
+    pub fn derivative(&self, u: f64, z: &[f64; ORDER], dz: &mut [f64; ORDER]) {
         let mut input = u;
-        for (k, d) in self.damping.iter().enumerate() {
-            let (x, v) = (z[2 * k], z[2 * k + 1]);
-            dz[2 * k] = v;
-            dz[2 * k + 1] = self.omega2 * (input - x) - d * v;
+        let (z, dz) = (z.as_chunks::<2>().0, dz.as_chunks_mut::<2>().0);
+        for ((&[x, v], rate), d) in z.iter().zip(dz).zip(self.damping) {
+            *rate = [v, self.omega2 * (input - x) - d * v];
             input = x;
         }
     }
@@ -373,11 +372,11 @@ impl Chain {
     /// The filter states' derivatives in `dy` for the raw `outputs` at the
     /// state `y`.
     pub(super) fn derivative(&self, outputs: &[f64], y: &[f64], dy: &mut [f64]) {
-        for (k, signal) in self.signals.iter().enumerate() {
-            let span = self.span(k);
-            signal
-                .filter
-                .derivative(outputs[signal.output], &y[span.clone()], &mut dy[span]);
+        let states = self.offset..self.offset + self.states();
+        let z = y[states.clone()].as_chunks::<ORDER>().0;
+        let dz = dy[states].as_chunks_mut::<ORDER>().0;
+        for ((signal, z), dz) in self.signals.iter().zip(z).zip(dz) {
+            signal.filter.derivative(outputs[signal.output], z, dz);
         }
     }
 
