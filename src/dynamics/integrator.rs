@@ -112,7 +112,8 @@ pub struct Dopri5 {
     rejected: bool,
     ytmp: Vec<f64>,
     ynew: Vec<f64>,
-    /// A stage's or the error estimate's Σ_j c_j k_j, per component.
+    /// Per component, the dense output's Σ_j c_j k_j or the error
+    /// estimate's squared scaled error.
     sum: Vec<f64>,
     /// Dense-output polynomial of the last step, and its \[t0, t1\].
     dense: Vec<[f64; 5]>,
@@ -269,31 +270,23 @@ impl Dopri5 {
         }
     }
 
+    /// The error norm of the step just tried: the RMS of the scaled error
+    /// estimate h Σ_j E_j k_j over each group of components, the larger.
     fn error_norm(&mut self, h: f64) -> f64 {
-        weighted_sum(&E, &self.k, &mut self.sum, |_, acc| acc);
-        let n = self.y.len();
-        self.group_error(h, 0..self.group)
-            .max(self.group_error(h, self.group..n))
-    }
-
-    /// The RMS of the scaled error estimate h Σ_j E_j k_j (in `sum`) over
-    /// the components `range` (0 when empty).
-    fn group_error(&self, h: f64, range: std::ops::Range<usize>) -> f64 {
-        let count = range.len();
-        if count == 0 {
-            return 0.0;
-        }
-        let r = range;
-        let sum: f64 = self.sum[r.clone()]
-            .iter()
-            .zip(&self.atol[r.clone()])
-            .zip(self.y[r.clone()].iter().zip(&self.ynew[r]))
-            .map(|((e, atol), (y, ynew))| {
-                let scale = atol + self.rtol * y.abs().max(ynew.abs());
-                (h * e / scale).powi(2)
-            })
-            .sum();
-        (sum / count as f64).sqrt()
+        let (y, ynew, atol, rtol) = (&self.y[..], &self.ynew[..], &self.atol[..], self.rtol);
+        // Each component's squared scaled error, in the same pass as its sum.
+        weighted_sum(&E, &self.k, &mut self.sum, |i, e| {
+            let scale = atol[i] + rtol * y[i].abs().max(ynew[i].abs());
+            (h * e / scale).powi(2)
+        });
+        let rms = |squares: &[f64]| {
+            if squares.is_empty() {
+                return 0.0;
+            }
+            (squares.iter().sum::<f64>() / squares.len() as f64).sqrt()
+        };
+        let (first, second) = self.sum.split_at(self.group);
+        rms(first).max(rms(second))
     }
 
     fn build_dense(&mut self, h: f64) {
