@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use planetary_gearbox::analysis::{amplitude_spectrum, peak_near, Spectrum, Window};
 use planetary_gearbox::dynamics::{
-    record, AntiAlias, Dopri5, Recording, RunSpec, ANTI_ALIAS_ORDER,
+    record, AntiAlias, Dopri5, Recording, RunSpec, Sampling, ANTI_ALIAS_ORDER,
 };
 use planetary_gearbox::params::Params;
 
@@ -56,7 +56,9 @@ fn integrated_response(filter: &AntiAlias, f: f64, read: impl Fn(&[f64]) -> f64)
     for i in 0..samples {
         let t = settle + span * i as f64 / samples as f64;
         while solver.t < t {
-            solver.step(&mut f_rhs, t, false, t).unwrap();
+            solver
+                .step(&mut f_rhs, t, false, &Sampling::all_from(t))
+                .unwrap();
         }
         solver.interpolate(t, &mut state);
         let y = read(&state);

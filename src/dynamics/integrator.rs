@@ -87,6 +87,27 @@ pub enum IntegrationError {
     },
 }
 
+/// What the next step's dense output must serve: the first instant
+/// [`Dopri5::interpolate`] will be asked for inside a step, and the
+/// components it will be asked for there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sampling {
+    /// The next instant to be sampled \[s\] (f64::NEG_INFINITY: every step).
+    pub from: f64,
+    /// The components read between step ends (the others are NaN there).
+    pub components: std::ops::Range<usize>,
+}
+
+impl Sampling {
+    /// Every component, from the instant `from` on.
+    pub fn all_from(from: f64) -> Sampling {
+        Sampling {
+            from,
+            components: 0..usize::MAX,
+        }
+    }
+}
+
 /// The integrator's whole state: enough to continue bit-identically.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dopri5 {
@@ -119,8 +140,10 @@ pub struct Dopri5 {
     dense: Vec<[f64; 5]>,
     pub last_step: (f64, f64),
     /// Whether `dense` is the last step's: it is built only for a step that
-    /// holds an instant to be sampled (see [`Dopri5::step`]).
+    /// holds an instant to be sampled, and only for the components asked
+    /// for (see [`Dopri5::step`]).
     dense_built: bool,
+    dense_components: std::ops::Range<usize>,
     /// Steps taken and rejected, right-hand-side evaluations.
     pub stats: [u64; 3],
 }
@@ -149,6 +172,7 @@ impl Dopri5 {
             dense: vec![[0.0; 5]; n],
             last_step: (t, t),
             dense_built: false,
+            dense_components: 0..n,
             stats: [0; 3],
         }
     }
@@ -168,17 +192,19 @@ impl Dopri5 {
     /// the right-hand side when `jump` is true. Returns the new time.
     ///
     /// The step's dense output is built only if the step reaches
-    /// `sample_from`, the next instant [`Dopri5::interpolate`] will be asked
-    /// for (f64::NEG_INFINITY: always): between two samples a master reads
-    /// at its communication points lie some ten steps, and building the
-    /// polynomial of every state, the measurement chain's filters' too,
-    /// costs more than a tenth of an evaluation per step.
+    /// `sampling.from`, the next instant [`Dopri5::interpolate`] will be
+    /// asked for, and only for `sampling.components`: between two samples a
+    /// master reads at its communication points lie some ten steps, and
+    /// building the polynomial of every state, the measurement chain's
+    /// filters' too, costs more than a tenth of an evaluation per step; a
+    /// running analysis of one filtered signal between them needs its
+    /// filter's eight states, not 364.
     pub fn step(
         &mut self,
         f: &mut impl FnMut(f64, &[f64], &mut [f64]),
         t_stop: f64,
         jump: bool,
-        sample_from: f64,
+        sampling: &Sampling,
     ) -> Result<f64, IntegrationError> {
         if !self.k1_valid {
             let t = if self.after_jump {
@@ -215,7 +241,9 @@ impl Dopri5 {
             }
             for s in 1..7 {
                 let y = &self.y[..];
-                weighted_sum(&A[s][..s], &self.k, &mut self.ytmp, |i, acc| y[i] + h * acc);
+                weighted_sum(&A[s][..s], &self.k, &mut self.ytmp, 0, |i, acc| {
+                    y[i] + h * acc
+                });
                 let mut ts = self.t + C[s] * h;
                 if reaching && jump && C[s] == 1.0 {
                     ts -= ONE_SIDED;
@@ -234,8 +262,11 @@ impl Dopri5 {
             }
             if err <= 1.0 {
                 let t_new = if reaching { t_stop } else { self.t + h };
-                self.dense_built = t_new >= sample_from;
+                self.dense_built = t_new >= sampling.from;
                 if self.dense_built {
+                    let n = self.y.len();
+                    let c = &sampling.components;
+                    self.dense_components = c.start.min(n)..c.end.min(n);
                     self.build_dense(h);
                 }
                 self.last_step = (self.t, self.t + h);
@@ -275,7 +306,7 @@ impl Dopri5 {
     fn error_norm(&mut self, h: f64) -> f64 {
         let (y, ynew, atol, rtol) = (&self.y[..], &self.ynew[..], &self.atol[..], self.rtol);
         // Each component's squared scaled error, in the same pass as its sum.
-        weighted_sum(&E, &self.k, &mut self.sum, |i, e| {
+        weighted_sum(&E, &self.k, &mut self.sum, 0, |i, e| {
             let scale = atol[i] + rtol * y[i].abs().max(ynew[i].abs());
             (h * e / scale).powi(2)
         });
@@ -290,46 +321,63 @@ impl Dopri5 {
     }
 
     fn build_dense(&mut self, h: f64) {
-        weighted_sum(&D, &self.k, &mut self.sum, |_, acc| acc);
-        for (i, dense) in self.dense.iter_mut().enumerate() {
+        let c = self.dense_components.clone();
+        weighted_sum(&D, &self.k, &mut self.sum[c.clone()], c.start, |_, acc| acc);
+        for i in c {
             let y0 = self.y[i];
             let dy = self.ynew[i] - y0;
             let bspl = h * self.k[0][i] - dy;
-            *dense = [y0, dy, bspl, dy - h * self.k[6][i] - bspl, h * self.sum[i]];
+            let end_slope = dy - h * self.k[6][i] - bspl;
+            self.dense[i] = [y0, dy, bspl, end_slope, h * self.sum[i]];
         }
     }
 
-    /// The state at `t` inside the last step (dense output). A step built
-    /// without its dense output (one that ended before the `sample_from`
-    /// it was taken with) gives its end state, the only one it knows.
+    /// The state at `t` in the last step: its end state from its end on,
+    /// inside it the dense output of the components it was built for
+    /// (NaN for the others, which were not asked for). A step built
+    /// without its dense output (one that ended before the `sampling.from`
+    /// it was taken with) is asked only for its end.
     pub fn interpolate(&self, t: f64, out: &mut [f64]) {
-        let (t0, t1) = self.last_step;
-        if !self.dense_built {
-            debug_assert!(t >= t1, "dense output of a step without one, at t = {t}");
+        if t >= self.t || !self.dense_built {
+            debug_assert!(
+                t >= self.t,
+                "dense output of a step without one, at t = {t}"
+            );
             out.copy_from_slice(&self.y);
             return;
         }
+        let (t0, t1) = self.last_step;
         let s = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
         let s1 = 1.0 - s;
-        for (o, r) in out.iter_mut().zip(&self.dense) {
+        let c = self.dense_components.clone();
+        out[..c.start].fill(f64::NAN);
+        out[c.end..].fill(f64::NAN);
+        for (o, r) in out[c.clone()].iter_mut().zip(&self.dense[c]) {
             *o = r[0] + s * (r[1] + s1 * (r[2] + s * (r[3] + s1 * r[4])));
         }
     }
 }
 
-/// `out[i]` = `finish(i, Σ_j c_j k_j[i])` over the coefficients `c` (one to
-/// seven), summed in the order of j. One pass over the components with the
-/// stages' sum held in a register: the sum is the same, bit for bit, as a
-/// pass per stage, at a third of the loads and stores.
-fn weighted_sum(c: &[f64], k: &[Vec<f64>; 7], out: &mut [f64], finish: impl Fn(usize, f64) -> f64) {
+/// `out[i]` = `finish(from + i, Σ_j c_j k_j[from + i])` over the
+/// coefficients `c` (one to seven), summed in the order of j. One pass over
+/// the components with the stages' sum held in a register: the sum is the
+/// same, bit for bit, as a pass per stage, at a third of the loads and
+/// stores.
+fn weighted_sum(
+    c: &[f64],
+    k: &[Vec<f64>; 7],
+    out: &mut [f64],
+    from: usize,
+    finish: impl Fn(usize, f64) -> f64,
+) {
     match c.len() {
-        1 => combine::<1>(c, k, out, finish),
-        2 => combine::<2>(c, k, out, finish),
-        3 => combine::<3>(c, k, out, finish),
-        4 => combine::<4>(c, k, out, finish),
-        5 => combine::<5>(c, k, out, finish),
-        6 => combine::<6>(c, k, out, finish),
-        _ => combine::<7>(c, k, out, finish),
+        1 => combine::<1>(c, k, out, from, finish),
+        2 => combine::<2>(c, k, out, from, finish),
+        3 => combine::<3>(c, k, out, from, finish),
+        4 => combine::<4>(c, k, out, from, finish),
+        5 => combine::<5>(c, k, out, from, finish),
+        6 => combine::<6>(c, k, out, from, finish),
+        _ => combine::<7>(c, k, out, from, finish),
     }
 }
 
@@ -339,17 +387,18 @@ fn combine<const N: usize>(
     c: &[f64],
     k: &[Vec<f64>; 7],
     out: &mut [f64],
+    from: usize,
     finish: impl Fn(usize, f64) -> f64,
 ) {
     let n = out.len();
     let c: [f64; N] = std::array::from_fn(|j| c[j]);
-    let k: [&[f64]; N] = std::array::from_fn(|j| &k[j][..n]);
+    let k: [&[f64]; N] = std::array::from_fn(|j| &k[j][from..from + n]);
     for (i, o) in out.iter_mut().enumerate() {
         let mut acc = c[0] * k[0][i];
         for j in 1..N {
             acc += c[j] * k[j][i];
         }
-        *o = finish(i, acc);
+        *o = finish(from + i, acc);
     }
 }
 
@@ -376,6 +425,8 @@ impl Dopri5 {
         e.f64(self.last_step.0);
         e.f64(self.last_step.1);
         e.bool(self.dense_built);
+        e.u64(self.dense_components.start as u64);
+        e.u64(self.dense_components.end as u64);
         for s in self.stats {
             e.u64(s);
         }
@@ -409,6 +460,13 @@ impl Dopri5 {
         }
         self.last_step = (d.f64()?, d.f64()?);
         self.dense_built = d.bool()?;
+        let (start, end) = (d.u64()?, d.u64()?);
+        if start > end || end > n as u64 {
+            return Err(DecodeError(format!(
+                "dense output of components {start}..{end}, the model has {n}"
+            )));
+        }
+        self.dense_components = start as usize..end as usize;
         for s in self.stats.iter_mut() {
             *s = d.u64()?;
         }
@@ -456,7 +514,8 @@ mod tests {
         let mut f = oscillator(w);
         let mut worst_dense: f64 = 0.0;
         while s.t < 0.1 {
-            s.step(&mut f, 0.1, false, f64::NEG_INFINITY).unwrap();
+            s.step(&mut f, 0.1, false, &Sampling::all_from(f64::NEG_INFINITY))
+                .unwrap();
             let (t0, t1) = s.last_step;
             let mut y = [0.0; 2];
             for k in 1..4 {
@@ -484,7 +543,8 @@ mod tests {
             for &ts in &samples {
                 while s.t < ts {
                     let from = if lazy { ts } else { f64::NEG_INFINITY };
-                    s.step(&mut f, 0.1, false, from).unwrap();
+                    s.step(&mut f, 0.1, false, &Sampling::all_from(from))
+                        .unwrap();
                 }
                 let mut y = [0.0; 2];
                 s.interpolate(ts, &mut y);
@@ -500,16 +560,54 @@ mod tests {
         assert!((lazy.0[39][0] - (w * 0.1).cos()).abs() < 1e-7);
     }
 
+    /// A dense output built for some components only interpolates those
+    /// as the whole one does, to the bit, leaves the others NaN inside the
+    /// step, and gives the whole end state at the step's end.
+    #[test]
+    fn a_dense_output_of_some_components_is_the_whole_ones_part() {
+        let w = 2.0 * std::f64::consts::PI * 50.0;
+        // Two uncoupled oscillators, the second at twice the frequency.
+        let mut f = |_t: f64, y: &[f64], d: &mut [f64]| {
+            d[0] = y[1];
+            d[1] = -w * w * y[0];
+            d[2] = y[3];
+            d[3] = -4.0 * w * w * y[2];
+        };
+        let sampling = |components| Sampling {
+            from: f64::NEG_INFINITY,
+            components,
+        };
+        let new = || Dopri5::new(0.0, vec![1.0, 0.0, 1.0, 0.0], 1e-9, vec![1e-12; 4], 1e-3);
+        let (mut whole, mut part) = (new(), new());
+        while whole.t < 0.05 {
+            whole.step(&mut f, 0.05, false, &sampling(0..4)).unwrap();
+            part.step(&mut f, 0.05, false, &sampling(2..4)).unwrap();
+            assert_eq!(whole.y, part.y);
+            let (t0, t1) = whole.last_step;
+            let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
+            let inside = t0 + 0.3 * (t1 - t0);
+            whole.interpolate(inside, &mut a);
+            part.interpolate(inside, &mut b);
+            assert!(b[0].is_nan() && b[1].is_nan(), "{b:?}");
+            assert_eq!(a[2..], b[2..]);
+            assert!((a[2] - (2.0 * w * inside).cos()).abs() < 1e-7);
+            part.interpolate(whole.t, &mut b);
+            assert_eq!(b.to_vec(), part.y);
+        }
+    }
+
     #[test]
     fn stepping_onto_a_jump_keeps_the_solution_exact() {
         // y' = 1 before t = 0.3, 3 after: y(1) = 0.3 + 2.1 = 2.4.
         let mut f = |t: f64, _y: &[f64], d: &mut [f64]| d[0] = if t < 0.3 { 1.0 } else { 3.0 };
         let mut s = Dopri5::new(0.0, vec![0.0], 1e-8, vec![1e-10], 0.05);
         while s.t < 0.3 {
-            s.step(&mut f, 0.3, true, f64::NEG_INFINITY).unwrap();
+            s.step(&mut f, 0.3, true, &Sampling::all_from(f64::NEG_INFINITY))
+                .unwrap();
         }
         while s.t < 1.0 {
-            s.step(&mut f, 1.0, false, f64::NEG_INFINITY).unwrap();
+            s.step(&mut f, 1.0, false, &Sampling::all_from(f64::NEG_INFINITY))
+                .unwrap();
         }
         assert!((s.y[0] - 2.4).abs() < 1e-10, "{}", s.y[0]);
     }

@@ -394,15 +394,28 @@ impl Chain {
     /// The filtered value of output `i` at the state `y`, as [`Chain::read`]
     /// gives it, if the chain filters it (`None` for an output read as it is).
     pub(super) fn read_one(&self, y: &[f64], i: usize) -> Option<f64> {
+        let (k, order) = self.source(i)?;
+        let z = &y[self.span(k)];
+        Some(match order {
+            0 => AntiAlias::output(z),
+            _ => self.signals[k].filter.output_derivative(z, order),
+        })
+    }
+
+    /// The filter states [`Chain::read_one`] reads output `i` from, if the
+    /// chain filters it.
+    pub(super) fn states_of(&self, i: usize) -> Option<std::ops::Range<usize>> {
+        self.source(i).map(|(k, _)| self.span(k))
+    }
+
+    /// The signal output `i` is read from and the derivative it is of that
+    /// signal (0: the signal itself).
+    fn source(&self, i: usize) -> Option<(usize, usize)> {
         if let Some(k) = self.signals.iter().position(|s| s.output == i) {
-            return Some(AntiAlias::output(&y[self.span(k)]));
+            return Some((k, 0));
         }
         let &(_, k, order) = self.derivatives.iter().find(|d| d.0 == i)?;
-        Some(
-            self.signals[k]
-                .filter
-                .output_derivative(&y[self.span(k)], order),
-        )
+        Some((k, order))
     }
 
     /// Every filter in the steady state of its output's value and rate in

@@ -32,7 +32,7 @@ mod support_forces;
 
 pub use drive::Drive;
 pub use error::SimulationError;
-pub use integrator::{Dopri5, IntegrationError};
+pub use integrator::{Dopri5, IntegrationError, Sampling};
 pub use kinematics::{EndTorques, Inputs, Kinematics, Stiffness};
 pub use measurement::{AntiAlias, ORDER as ANTI_ALIAS_ORDER};
 pub use model::{CrackContact, DynamicModel, ModelError};

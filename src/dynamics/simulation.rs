@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use super::drive::{check_inputs, speed_range, Drive, Shafts};
 use super::error::SimulationError;
-use super::integrator::{Dopri5, IntegrationError};
+use super::integrator::{Dopri5, IntegrationError, Sampling};
 use super::kinematics::{EndTorques, Inputs, Kinematics, Stiffness};
 use super::measurement::Chain;
 use super::mesh_events::{AnglePath, Event, Segment, Sides};
@@ -630,7 +630,8 @@ impl Simulation {
         budget: Option<u64>,
         mut sample: impl FnMut(&Sample<'_>),
     ) -> Result<(), SimulationError> {
-        self.advance_delivering(t_end, inputs, sample_times, budget, |sim, t| {
+        let every = Sampling::all_from(f64::NEG_INFINITY).components;
+        self.advance_delivering(t_end, inputs, sample_times, every, budget, |sim, t| {
             sim.emit_current(t, &mut sample)
         })
     }
@@ -661,7 +662,15 @@ impl Simulation {
             .filter(|&t| t < t_end)
             .collect();
         times.push(t_end);
-        self.advance_delivering(t_end, inputs, &times, budget, |sim, t| {
+        // A filtered output with the angle prescribed: only its filter's
+        // states are read between the whole samples.
+        let components = self
+            .chain
+            .as_ref()
+            .and_then(|chain| chain.states_of(output))
+            .filter(|_| self.drive == Drive::Prescribed)
+            .unwrap_or(Sampling::all_from(f64::NEG_INFINITY).components);
+        self.advance_delivering(t_end, inputs, &times, components, budget, |sim, t| {
             if t < t_end {
                 let (angle, value) = sim.read_current(t, output);
                 read(t, angle, value);
@@ -696,12 +705,14 @@ impl Simulation {
     }
 
     /// The advance itself: `deliver` is called at each of `sample_times`
-    /// with the state at that time in `self.state`.
+    /// with the state at that time in `self.state`, whole at `t_end`, before
+    /// it the `components` (the others NaN).
     fn advance_delivering(
         &mut self,
         t_end: f64,
         inputs: [f64; 2],
         sample_times: &[f64],
+        components: std::ops::Range<usize>,
         budget: Option<u64>,
         mut deliver: impl FnMut(&mut Simulation, f64),
     ) -> Result<(), SimulationError> {
@@ -768,12 +779,14 @@ impl Simulation {
             let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
                 alpha = rhs.eval_measured(t, y, dy, probe, values).kin.acceleration;
             };
-            let sample_from = sample_times
-                .get(next_sample)
-                .copied()
-                .unwrap_or(f64::INFINITY);
-            self.solver
-                .step(&mut f, stop, event.is_some(), sample_from)?;
+            let sampling = Sampling {
+                from: sample_times
+                    .get(next_sample)
+                    .copied()
+                    .unwrap_or(f64::INFINITY),
+                components: components.clone(),
+            };
+            self.solver.step(&mut f, stop, event.is_some(), &sampling)?;
             self.alpha = alpha;
             if free && event.is_some() && self.solver.t == stop {
                 self.crossed = event;

@@ -134,7 +134,7 @@ pub struct Instance {
 
 /// Magic and version of the serialised FMU state.
 const STATE_MAGIC: &[u8; 8] = b"PGBXSTAT";
-const STATE_VERSION: u64 = 3;
+const STATE_VERSION: u64 = 4;
 
 impl Instance {
     /// A new instance of the FMU `variant` (a planet count alone: the
