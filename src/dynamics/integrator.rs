@@ -99,11 +99,14 @@ pub struct Sampling {
 }
 
 impl Sampling {
+    /// Every component (a range past the end stops at it).
+    pub const EVERY_COMPONENT: std::ops::Range<usize> = 0..usize::MAX;
+
     /// Every component, from the instant `from` on.
     pub fn all_from(from: f64) -> Sampling {
         Sampling {
             from,
-            components: 0..usize::MAX,
+            components: Sampling::EVERY_COMPONENT,
         }
     }
 }

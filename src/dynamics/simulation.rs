@@ -630,7 +630,7 @@ impl Simulation {
         budget: Option<u64>,
         mut sample: impl FnMut(&Sample<'_>),
     ) -> Result<(), SimulationError> {
-        let every = Sampling::all_from(f64::NEG_INFINITY).components;
+        let every = Sampling::EVERY_COMPONENT;
         self.advance_delivering(t_end, inputs, sample_times, every, budget, |sim, t| {
             sim.emit_current(t, &mut sample)
         })
@@ -669,7 +669,7 @@ impl Simulation {
             .as_ref()
             .and_then(|chain| chain.states_of(output))
             .filter(|_| self.drive == Drive::Prescribed)
-            .unwrap_or(Sampling::all_from(f64::NEG_INFINITY).components);
+            .unwrap_or(Sampling::EVERY_COMPONENT);
         self.advance_delivering(t_end, inputs, &times, components, budget, |sim, t| {
             if t < t_end {
                 let (angle, value) = sim.read_current(t, output);
