@@ -146,6 +146,7 @@ pub struct Dopri5 {
     /// holds an instant to be sampled, and only for the components asked
     /// for (see [`Dopri5::step`]).
     dense_built: bool,
+    /// The components whose polynomial `dense` holds for the last step.
     dense_components: std::ops::Range<usize>,
     /// Steps taken and rejected, right-hand-side evaluations.
     pub stats: [u64; 3],
