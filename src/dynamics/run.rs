@@ -211,13 +211,13 @@ impl Run {
                 outputs.extend_from_slice(smp.outputs);
             },
         );
-        if result.is_ok() {
-            self.outputs.extend(self.indicators.last);
+        match result {
+            Ok(()) => {}
+            // The budget stopped it mid-way: the outputs at where it stopped.
+            Err(SimulationError::Budget { .. }) => self.outputs = self.sim.current_outputs(),
+            Err(_) => return result,
         }
-        if let Err(SimulationError::Budget { .. }) = result {
-            self.outputs = self.sim.current_outputs();
-            self.outputs.extend(self.indicators.last);
-        }
+        self.outputs.extend(self.indicators.last);
         result
     }
 

@@ -662,14 +662,7 @@ impl Simulation {
             .filter(|&t| t < t_end)
             .collect();
         times.push(t_end);
-        // A filtered output with the angle prescribed: only its filter's
-        // states are read between the whole samples.
-        let components = self
-            .chain
-            .as_ref()
-            .and_then(|chain| chain.states_of(output))
-            .filter(|_| self.drive == Drive::Prescribed)
-            .unwrap_or(Sampling::EVERY_COMPONENT);
+        let components = self.states_read(output);
         self.advance_delivering(t_end, inputs, &times, components, budget, |sim, t| {
             if t < t_end {
                 let (angle, value) = sim.read_current(t, output);
@@ -678,6 +671,17 @@ impl Simulation {
                 sim.emit_current(t, &mut sample);
             }
         })
+    }
+
+    /// The states [`Simulation::read_current`] reads output `output` from: a
+    /// filtered output's filter alone when the angle is prescribed (with a
+    /// free rotation the angle is a state too), every state otherwise.
+    fn states_read(&self, output: usize) -> std::ops::Range<usize> {
+        self.chain
+            .as_ref()
+            .and_then(|chain| chain.states_of(output))
+            .filter(|_| self.drive == Drive::Prescribed)
+            .unwrap_or(Sampling::EVERY_COMPONENT)
     }
 
     /// The sun's angle relative to the carrier and output `output` of the
